@@ -99,3 +99,9 @@ add_subdirectory(experiments)
 
 enable_testing()
 add_subdirectory(tests)
+
+include(cmake/precompiled_headers.cmake)
+rootdem_precompile_tests()
+rootdem_precompile_library(rootdem_analysis)
+rootdem_precompile_library(rootdem_render)
+rootdem_precompile_library(rootdem)
