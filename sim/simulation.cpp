@@ -98,9 +98,15 @@ void Simulation::prepare_bed(const std::filesystem::path& cache_dir, SimulationO
 void Simulation::consolidate(SimulationObserver& observer) {
   const auto t0 = std::chrono::steady_clock::now();
   last_progress_ = t0;
+  bed_.steps = settle(observer, scene_.consolidation.duration_s, "consolidation");
+  consolidation_wall_s_ = wall_seconds_since(t0);
+  bed_.wall_time_s = consolidation_wall_s_;
+}
+
+std::uint64_t Simulation::settle(SimulationObserver& observer, double duration_s, const char* phase) {
   const double dt = world_->dt_s();
-  const auto steps = static_cast<std::uint64_t>(std::llround(scene_.consolidation.duration_s / dt));
-  guard_.begin_phase(*world_, "consolidation");
+  const auto steps = static_cast<std::uint64_t>(std::llround(duration_s / dt));
+  guard_.begin_phase(*world_, phase);
   for (std::uint64_t k = 0; k < steps; ++k) {
     world_->step();
     guard_.check(*world_);
@@ -108,9 +114,7 @@ void Simulation::consolidate(SimulationObserver& observer) {
     report_progress(observer, double(k + 1) * dt, double(steps) * dt, false);
   }
   guard_.check_now(*world_);
-  bed_.steps = steps;
-  consolidation_wall_s_ = wall_seconds_since(t0);
-  bed_.wall_time_s = consolidation_wall_s_;
+  return steps;
 }
 
 void Simulation::finish_bed() {

@@ -124,6 +124,9 @@ class Simulation {
 
  private:
   void consolidate(SimulationObserver& observer);
+  // Steps the bed for `duration_s` under the runtime guard (phase named `phase` in its reports),
+  // counting the element-steps as consolidation work; returns the steps taken.
+  std::uint64_t settle(SimulationObserver& observer, double duration_s, const char* phase);
   void import_bed(SimulationObserver& observer);  // sim/simulation_import.cpp
   void finish_bed();
   TimeseriesRow sample();

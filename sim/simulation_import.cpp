@@ -73,19 +73,10 @@ void Simulation::import_bed(SimulationObserver& observer) {
   const std::vector<double> x0(s.x.begin(), s.x.begin() + world_->soil_count());
   const std::vector<double> y0(s.y.begin(), s.y.begin() + world_->soil_count());
 
-  const double dt = world_->dt_s();
-  const auto steps = static_cast<std::uint64_t>(std::llround(scene_.bed.resettle_s / dt));
   StepHook* root_hook = scene_.root.enabled ? root_.get() : nullptr;
   PermutationTracker tracker(root_hook, world_->soil_count());
   world_->set_hook(&tracker);
-  guard_.begin_phase(*world_, "re-settling the imported bed");
-  for (std::uint64_t k = 0; k < steps; ++k) {
-    world_->step();
-    guard_.check(*world_);
-    consolidation_particle_steps_ += double(world_->particles().size());
-    report_progress(observer, double(k + 1) * dt, double(steps) * dt, false);
-  }
-  guard_.check_now(*world_);
+  const std::uint64_t steps = settle(observer, scene_.bed.resettle_s, "re-settling the imported bed");
   world_->set_hook(root_hook);
   finish_bed();
   info.resettle_steps = steps;
