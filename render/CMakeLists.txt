@@ -19,6 +19,7 @@ add_library(rootdem_render STATIC
   render_options.cpp
   render_target.cpp
   segment_batch.cpp
+  sprite_program.cpp
   synthetic_bed.cpp
 )
 target_include_directories(rootdem_render PUBLIC ${CMAKE_SOURCE_DIR})

@@ -1,26 +1,15 @@
 #pragma once
-// GLSL for the instanced disks. Each instance is one disk, drawn as a screen-aligned square of
-// side 2 (r + 0.5) px around its centre: normally a point sprite (one primitive per disk, which
-// llvmpipe sets up and bins in about half the CPU time of a quad's two triangles), or a quad
-// built from gl_VertexID when a disk is too big for the largest point size. The fragment shader decides
-// coverage from the pixel centre's distance to the disk centre, both in image pixels, so both
-// primitives give the same pixels and every view drawn with the same instances shares its geometry.
-//
-// Orientation: image row 0 is mapped to window row 0, which glReadPixels returns first. The image
-// therefore comes back top row first and needs no flip on the CPU, and gl_FragCoord.xy is the
-// pixel centre in image coordinates (x right, y down).
-//
-// Guard band: GL discards a point whose centre is outside the viewport, even if its square would
-// reach into the image, so the viewport extends guard_px beyond the image on every side (pixels
-// there are outside the framebuffer and never written).
+// GLSL for the instanced disks (sprite_program.hpp). Each instance is one disk, drawn as a
+// screen-aligned square of side 2 (r + 0.5) px around its centre, as a point sprite or a quad.
+// The fragment shader decides coverage from the pixel centre's distance to the disk centre, both
+// in image pixels (sprite_shaders.hpp), so both primitives give the same pixels and every view
+// drawn with the same instances shares its geometry.
 namespace rootdem::render {
 
-inline constexpr const char* kDiskVertexShader = R"glsl(#version 330 core
+// Follows kSpriteVertexPreamble.
+inline constexpr const char* kDiskVertexBody = R"glsl(
 layout(location = 0) in vec3 disk;   // centre x, y and radius in image pixels
 layout(location = 1) in vec4 tint;   // rgb, rim darkening
-uniform vec2 image_size_px;
-uniform float guard_px;
-uniform bool as_points;
 flat out vec3 v_disk;
 flat out vec4 v_tint;
 void main() {
@@ -33,7 +22,7 @@ void main() {
     vec2 corner = vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1)) * 2.0 - 1.0;
     p += corner * half_side;
   }
-  gl_Position = vec4((p + guard_px) / (image_size_px + 2.0 * guard_px) * 2.0 - 1.0, 0.0, 1.0);
+  gl_Position = clip_position(p);
   v_disk = disk;
   v_tint = tint;
 }

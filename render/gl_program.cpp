@@ -7,21 +7,27 @@ namespace rootdem::render {
 
 namespace {
 
+// Shaders and programs report a failed compile or link the same way: a status flag and a log.
+// Throws `failure` with the driver's log when `status` of `object` is not GL_TRUE, deleting it first.
+void require_status(GLuint object, GLenum status, PFNGLGETSHADERIVPROC get_status, PFNGLGETSHADERINFOLOGPROC get_log,
+                    PFNGLDELETESHADERPROC remove, const std::string& failure) {
+  GLint ok = GL_FALSE;
+  get_status(object, status, &ok);
+  if (ok == GL_TRUE) return;
+  char log[2048] = {};
+  get_log(object, sizeof log, nullptr, log);
+  remove(object);
+  throw std::runtime_error(failure + log);
+}
+
 GLuint compile(const GlApi& gl, GLenum type, std::string_view source) {
   const GLuint shader = gl.CreateShader(type);
   const GLchar* text = source.data();
   const GLint length = static_cast<GLint>(source.size());
   gl.ShaderSource(shader, 1, &text, &length);
   gl.CompileShader(shader);
-  GLint ok = GL_FALSE;
-  gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    char log[2048] = {};
-    gl.GetShaderInfoLog(shader, sizeof log, nullptr, log);
-    gl.DeleteShader(shader);
-    throw std::runtime_error(std::string(type == GL_VERTEX_SHADER ? "vertex" : "fragment") +
-                             " shader does not compile: " + log);
-  }
+  require_status(shader, GL_COMPILE_STATUS, gl.GetShaderiv, gl.GetShaderInfoLog, gl.DeleteShader,
+                 std::string(type == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader does not compile: ");
   return shader;
 }
 
@@ -44,14 +50,8 @@ GlProgram::GlProgram(const GlApi& gl, std::string_view vertex_source, std::strin
   // Flagged for deletion now; GL frees them with the program.
   gl.DeleteShader(vs);
   gl.DeleteShader(fs);
-  GLint ok = GL_FALSE;
-  gl.GetProgramiv(id_, GL_LINK_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    char log[2048] = {};
-    gl.GetProgramInfoLog(id_, sizeof log, nullptr, log);
-    gl.DeleteProgram(id_);
-    throw std::runtime_error(std::string("shader program does not link: ") + log);
-  }
+  require_status(id_, GL_LINK_STATUS, gl.GetProgramiv, gl.GetProgramInfoLog, gl.DeleteProgram,
+                 "shader program does not link: ");
   gl.check("linking a shader program");
 }
 

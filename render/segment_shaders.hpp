@@ -1,19 +1,15 @@
 #pragma once
-// GLSL for the force view's contact segments: one instance per segment, shaded as a capsule (round
-// caps) whose coverage comes from the pixel centre's distance to the segment, as the disks' does
-// from their centre (disk_shaders.hpp: same image coordinates, row 0 at the top, no flip, and the
-// same guard band for points). Drawn as a point sprite (a square around the segment's midpoint,
-// one primitive, which llvmpipe sets up in about half the time of a quad's two triangles), or as a
-// quad along the segment built from gl_VertexID when the square would exceed the largest point.
+// GLSL for the force view's contact segments (sprite_program.hpp): one instance per segment,
+// shaded as a capsule (round caps) whose coverage comes from the pixel centre's distance to the
+// segment, as the disks' does from their centre (disk_shaders.hpp). The square of a point sprite
+// is centred on the segment's midpoint; a quad runs along the segment.
 namespace rootdem::render {
 
-inline constexpr const char* kSegmentVertexShader = R"glsl(#version 330 core
+// Follows kSpriteVertexPreamble.
+inline constexpr const char* kSegmentVertexBody = R"glsl(
 layout(location = 0) in vec4 ends;        // x0, y0, x1, y1 in image pixels
 layout(location = 1) in float half_width; // pixels
 layout(location = 2) in vec4 colour;      // rgb, opacity
-uniform vec2 image_size_px;
-uniform float guard_px;
-uniform bool as_points;
 flat out vec4 v_ends;
 flat out float v_half;
 flat out vec4 v_colour;
@@ -34,7 +30,7 @@ void main() {
     float s = float(gl_VertexID & 1), side = float(gl_VertexID >> 1) * 2.0 - 1.0;
     p = mix(a - u * reach, b + u * reach, s) + v * (side * reach);
   }
-  gl_Position = vec4((p + guard_px) / (image_size_px + 2.0 * guard_px) * 2.0 - 1.0, 0.0, 1.0);
+  gl_Position = clip_position(p);
   v_ends = ends;
   v_half = half_width;
   v_colour = colour;
