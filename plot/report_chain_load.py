@@ -15,11 +15,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rootdem_style  # noqa: E402
 
 
-def main(argv):
-    started = rootdem_style.start(argv, 2, __doc__)
-    if started is None:
-        return 2
-    plt, s = started
+def draw(plt, s):
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(6.5, 5), sharex=True)
     ts = s.get("timeseries", [])
     if ts:
@@ -40,9 +36,8 @@ def main(argv):
     bottom.set_xlabel("experiment time (h)  [905 h per simulated s]")
     fig.suptitle(s["title"] + " — cap reaction and the load of the chain it pushes", fontsize=9)
     fig.tight_layout()
-    rootdem_style.save(fig, argv[1])
-    return 0
+    return fig
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(rootdem_style.run(sys.argv[1:], __doc__, draw))

@@ -14,11 +14,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rootdem_style  # noqa: E402
 
 
-def main(argv):
-    started = rootdem_style.start(argv, 2, __doc__)
-    if started is None:
-        return 2
-    plt, s = started
+def draw(plt, s):
     import matplotlib as mpl
 
     panels = s["panels"]
@@ -40,9 +36,8 @@ def main(argv):
     bar.set_label(f"contact normal force (N); line width {s['max_width_mm']} mm at the top", fontsize=7)
     bar.ax.tick_params(labelsize=6)
     fig.suptitle(s["title"] + " — force chains around the root tip", fontsize=9)
-    rootdem_style.save(fig, argv[1])
-    return 0
+    return fig
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(rootdem_style.run(sys.argv[1:], __doc__, draw))

@@ -15,14 +15,11 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rootdem_style  # noqa: E402
 
 
-def main(argv):
-    started = rootdem_style.start(argv, 2, __doc__)
-    if started is None:
-        return 2
-    plt, entries = started
-    cases = sorted({e["case"] for e in entries}, key=lambda c: (c != "uniform", c))
-    fig, axes = plt.subplots(1, len(cases), figsize=(5 * len(cases), 4), squeeze=False)
-    for ax, c in zip(axes[0], cases):
+def draw(plt, entries):
+    cases = rootdem_style.report_cases(entries)
+    fig, axes = rootdem_style.case_panels(plt, cases, "{case} soil: box counts of the thinned root mask",
+                                          "box size (px)", "boxes holding the skeleton")
+    for ax, c in zip(axes, cases):
         for i, e in enumerate(x for x in entries if x["case"] == c):
             with open(e["measurement"], encoding="utf-8") as f:
                 m = json.load(f)
@@ -38,14 +35,10 @@ def main(argv):
             ci = m["fractal_dimension_ci95"]
             ax.loglog([lo, hi], [math.exp(m["fit_intercept"]) * x ** (-d) for x in (lo, hi)], "-", color=colour, lw=1,
                       label=f"seed {e['seed']}: D = {d:.4f} ± {0.5 * (ci[1] - ci[0]):.4f}")
-        ax.set_title(f"{c} soil: box counts of the thinned root mask", fontsize=9)
-        ax.set_xlabel("box size (px)")
-        ax.set_ylabel("boxes holding the skeleton")
         ax.legend(fontsize=7)
     fig.tight_layout()
-    rootdem_style.save(fig, argv[1])
-    return 0
+    return fig
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(rootdem_style.run(sys.argv[1:], __doc__, draw))

@@ -51,11 +51,7 @@ def binned_mean(runs, step=2.0):
     return 0.5 * (edges[:-1] + edges[1:])[ok], a[:, ok].mean(0)
 
 
-def main(argv):
-    started = rootdem_style.start(argv, 2, __doc__)
-    if started is None:
-        return 2
-    plt, d = started
+def draw(plt, d):
     fig, (ax_f, ax_p, ax_s) = plt.subplots(1, 3, figsize=(15, 4.6))
     for k, p in enumerate(d.get("probes", [])):
         tip = p["tip"]
@@ -105,9 +101,8 @@ def main(argv):
     ax_s.set_title("(c) 1 mm probes: tip (solid) and shaft friction (dashed)", fontsize=9)
     ax_s.legend(fontsize=6)
     fig.tight_layout()
-    rootdem_style.save(fig, argv[1])
-    return 0
+    return fig
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(rootdem_style.run(sys.argv[1:], __doc__, draw))

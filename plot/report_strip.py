@@ -15,11 +15,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rootdem_style  # noqa: E402
 
 
-def main(argv):
-    started = rootdem_style.start(argv, 2, __doc__)
-    if started is None:
-        return 2
-    plt, s = started
+def draw(plt, s):
     frames = s["frames"]
     cols = min(len(frames), 8)
     rows = math.ceil(len(frames) / cols)
@@ -54,9 +50,8 @@ def main(argv):
         axes[r][0].set_ylabel("depth below surface (mm)", fontsize=7)
     fig.suptitle(s["title"] + " — simulated time (s) / experiment time (h)", fontsize=9)
     fig.tight_layout()
-    rootdem_style.save(fig, argv[1])
-    return 0
+    return fig
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(rootdem_style.run(sys.argv[1:], __doc__, draw))

@@ -46,14 +46,13 @@ def band(xs_list, ys_list, grid):
         return np.nanmean(a, 0), np.nanmin(a, 0), np.nanmax(a, 0)
 
 
-def main(argv):
-    started = rootdem_style.start(argv, 3, __doc__)
-    if started is None:
-        return 2
-    plt, runs = started
-    cases = sorted({r["case"] for r in runs}, key=lambda c: (c != "uniform", c))
+def draw(plt, runs):
+    cases = rootdem_style.report_cases(runs)
     colours = {c: f"C{i}" for i, c in enumerate(cases)}
+    return growth_figure(plt, runs, cases, colours), cap_reaction_figure(plt, runs, cases, colours)
 
+
+def growth_figure(plt, runs, cases, colours):
     fig, (ax_len, ax_tip) = plt.subplots(1, 2, figsize=(10, 4))
     for c in cases:
         rs = [r for r in runs if r["case"] == c and r["t_exp_h"]]
@@ -74,10 +73,13 @@ def main(argv):
         ax.legend(fontsize=8)
     ax_tip.text(0.99, 0.02, "grey: calibrated tip depth at 181 h", transform=ax_tip.transAxes, ha="right", fontsize=7)
     fig.tight_layout()
-    rootdem_style.save(fig, argv[1])
+    return fig
 
-    fig, axes = plt.subplots(1, len(cases), figsize=(5 * len(cases), 4), squeeze=False)
-    for ax, c in zip(axes[0], cases):
+
+def cap_reaction_figure(plt, runs, cases, colours):
+    fig, axes = rootdem_style.case_panels(plt, cases, "{case} soil", "tip depth below surface (mm)",
+                                          "root-cap reaction (mN)")
+    for ax, c in zip(axes, cases):
         rs = [r for r in runs if r["case"] == c and len(r["tip_depth_mm"]) > 1]
         if not rs:
             continue
@@ -94,14 +96,10 @@ def main(argv):
         mean, lo, hi = band(xs, ys, grid)
         ax.fill_between(grid, lo, hi, color=colours[c], alpha=0.2, lw=0, label="min–max of running means")
         ax.plot(grid, mean, color=colours[c], lw=2, label=f"ensemble mean (n = {len(rs)})")
-        ax.set_title(f"{c} soil", fontsize=9)
-        ax.set_xlabel("tip depth below surface (mm)")
-        ax.set_ylabel("root-cap reaction (mN)")
         ax.legend(fontsize=7)
     fig.tight_layout()
-    rootdem_style.save(fig, argv[2])
-    return 0
+    return fig
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(rootdem_style.run(sys.argv[1:], __doc__, draw, outputs=2))
