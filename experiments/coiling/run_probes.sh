@@ -3,26 +3,15 @@
 # the paper-literal chain again, then one addition at a time (stiffer bonds, bending stiffness),
 # on a 60 mm strip of the paper bed and in vacuum. Usage: run_probes.sh BUILD_DIR OUT_DIR
 set -euo pipefail
-here="$(cd "$(dirname "$0")" && pwd)"
-probe="$1/experiments/coiling_probe"
-out="$2"
-mkdir -p "$out"
-export OMP_WAIT_POLICY=passive OMP_NUM_THREADS=1
-scene="$here/probe_bed.toml"
+source "$(dirname "$0")/probe_runs.sh"
+probe_runs "$1" "$2"
 # The growth mechanism of the paper scenes: reaction on the neighbour, nothing anchored but N0, the
 # new cap along the last bond, no supply limit (probe_bed.toml keeps the old model's options).
 literal=(--set root.growth_reaction='"neighbour"' --set root.anchor_mature=false
          --set root.direction_span_mm=0.0 --set root.supply_limit_mm_s=0.0)
-vacuum=(--set soil.count=0 --set numerics.gravity_m_s2=0.0 --set consolidation.duration_s=0.0)
 # The paper scenes' chain: K_nrr 3000 N/m at a 1.25e-5 s growth step, the spring 500 → 800 N/m.
 stiff=(--set contacts.root_root.kn_N_m=3000.0 --set numerics.growth_dt_s=1.25e-5
        --set root.virtual_spring_kn_N_m=500.0 --set root.max_virtual_spring_kn_N_m=800.0)
-run() {  # name, extra args…
-  local name="$1"; shift
-  [ -s "$out/$name.json" ] && return 0
-  echo "== $name"
-  "$probe" "$scene" "$@" --out "$out/$name.json" --every-s 0.0005
-}
 for seed in 1 2 3; do run new_literal_s$seed "${literal[@]}" --set scene.seed=$seed; done
 run new_literal_vacuum "${literal[@]}" "${vacuum[@]}"
 run new_stiff_ei0 "${literal[@]}" "${stiff[@]}"

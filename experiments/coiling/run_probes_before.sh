@@ -1,25 +1,14 @@
 #!/usr/bin/env bash
 # The coiling study's first runs (README.md, part 1), made at commit 3cba140 (before the model changed;
 # the scene keys below are that commit's): the paper-literal root on a 60 mm strip of the paper bed and
-# in vacuum, and one knob at a time. Usage: experiments/coiling/run_probes.sh BUILD_DIR OUT_DIR
+# in vacuum, and one knob at a time. Usage: experiments/coiling/run_probes_before.sh BUILD_DIR OUT_DIR
 set -euo pipefail
-here="$(cd "$(dirname "$0")" && pwd)"
-probe="$1/experiments/coiling_probe"
-out="$2"
-mkdir -p "$out"
-export OMP_WAIT_POLICY=passive OMP_NUM_THREADS=1
-scene="$here/probe_bed.toml"
+source "$(dirname "$0")/probe_runs.sh"
+probe_runs "$1" "$2"
 # The paper-literal mechanism: reaction on the neighbour, nothing anchored, the new cap along the last
 # bond, no supply limit.
 literal=(--set root.growth_reaction='"neighbour"' --set root.anchor_mature=false
          --set root.direction_span_mm=0.0 --set root.elongation_rate_mm_s=1000000.0)
-vacuum=(--set soil.count=0 --set numerics.gravity_m_s2=0.0 --set consolidation.duration_s=0.0)
-run() {  # name, extra args…
-  local name="$1"; shift
-  [ -s "$out/$name.json" ] && return 0
-  echo "== $name"
-  "$probe" "$scene" "$@" --out "$out/$name.json" --every-s 0.0005
-}
 run current
 for seed in 1 2 3; do run literal_s$seed "${literal[@]}" --set scene.seed=$seed; done
 run literal_vacuum "${literal[@]}" "${vacuum[@]}"
