@@ -4,6 +4,7 @@ add_executable(rootdem_analysis_tests
   analyze_test.cpp
   box_count_test.cpp
   box_dimension_test.cpp
+  centreline.cpp
   degrade_test.cpp
   image_io_test.cpp
   line_fit_test.cpp

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <string>
 
 #include "analysis/analyze.hpp"
@@ -41,14 +42,37 @@ double share_removed_as(const Segmentation& s, const cv::Mat& object, RemovalRea
 
 cv::Mat empty_like(const Scene& s) { return cv::Mat::zeros(s.photo.size(), CV_8UC1); }
 
-// With ROOTDEM_TEST_IMAGES=DIR the scenes are written there, to look at them (rootdem analyze
-// --debug).
-void keep_for_inspection(const cv::Mat& photo, const std::string& name) {
-  if (const char* dir = std::getenv("ROOTDEM_TEST_IMAGES"); dir && *dir) cv::imwrite(std::string(dir) + "/" + name + ".png", photo);
-}
 
 void expect_roots_kept(const Scene& scene, const Segmentation& s, double min_recall = 0.95) {
   EXPECT_GE(testing::centreline_recall(scene.roots, s.mask), min_recall);
+}
+
+// Grain over the finished scene, so the distractors look photographed too. With
+// ROOTDEM_TEST_IMAGES=DIR the scene is then written there as `name`.png, to look at it (rootdem
+// analyze --debug).
+void photograph(Scene& scene, unsigned grain_seed, const std::string& name) {
+  testing::add_grain(scene.photo, grain_seed);
+  if (const char* dir = std::getenv("ROOTDEM_TEST_IMAGES"); dir && *dir)
+    cv::imwrite(std::string(dir) + "/" + name + ".png", scene.photo);
+}
+
+struct DropCheck {
+  std::optional<RemovalReason> reason;  // what at least half of the object's removed pixels carry
+  double min_root_recall = 0.95;
+  int min_kept_without_rules = 100;  // px of the object kept under `without_rules`
+};
+
+// The check of every distractor: segmented with the default rules none of `object` is kept while
+// the roots are; the negative control `without_rules` (the responsible rules off) keeps it, so it
+// was those rules that dropped it. Returns the default segmentation for further checks.
+Segmentation expect_dropped(const Scene& scene, const cv::Mat& object, const SegmentationOptions& without_rules,
+                            const DropCheck& check = {}) {
+  const Segmentation s = segment_roots(scene.photo);
+  EXPECT_EQ(kept_on(s, object), 0);
+  if (check.reason) EXPECT_GE(share_removed_as(s, object, *check.reason), 0.5);
+  expect_roots_kept(scene, s, check.min_root_recall);
+  EXPECT_GT(kept_on(segment_roots(scene.photo, without_rules), object), check.min_kept_without_rules);
+  return s;
 }
 
 TEST(NonRoot, ScanEdgeAcrossTheFullWidthIsDropped) {
@@ -58,16 +82,12 @@ TEST(NonRoot, ScanEdgeAcrossTheFullWidthIsDropped) {
   cv::rectangle(edge, cv::Rect(0, 6, kSize.width, 4), 255, cv::FILLED);
   cv::rectangle(edge, cv::Rect(0, kSize.height - 12, kSize.width, 3), 255, cv::FILLED);
   scene.photo.setTo(scene.root, edge);
-  testing::add_grain(scene.photo, 1);
-  keep_for_inspection(scene.photo, "scan_edge");
-  const Segmentation s = segment_roots(scene.photo);
-  EXPECT_EQ(kept_on(s, edge), 0);
-  expect_roots_kept(scene, s);
+  photograph(scene, 1, "scan_edge");
   // Negative control: without the border and straight-edge rules the bands are kept.
   SegmentationOptions off;
   off.remove_border_objects = false;
   off.non_roots.straight_edges = false;
-  EXPECT_GT(kept_on(segment_roots(scene.photo, off), edge), 100);
+  expect_dropped(scene, edge, off);
 }
 
 TEST(NonRoot, TrayFrameAndWhatLiesBeyondAreDropped) {
@@ -79,20 +99,16 @@ TEST(NonRoot, TrayFrameAndWhatLiesBeyondAreDropped) {
   scene.photo.setTo(cv::Scalar(25, 25, 25), frame);
   cv::rectangle(scene.photo, cv::Rect(0, 0, kSize.width, 14), cv::Scalar(235, 235, 235), cv::FILLED);
   cv::rectangle(scene.photo, cv::Rect(18, 60, 6, kSize.height - 120), cv::Scalar(235, 235, 235), cv::FILLED);
-  testing::add_grain(scene.photo, 2);
-  keep_for_inspection(scene.photo, "tray_frame");
-  const Segmentation s = segment_roots(scene.photo);
-  EXPECT_EQ(kept_on(s, frame), 0);
-  EXPECT_FALSE(s.substrate.empty());
-  EXPECT_EQ(s.polarity, Polarity::dark);
-  expect_roots_kept(scene, s);
+  photograph(scene, 2, "tray_frame");
   // Negative control: searched everywhere, and without the edge rules, the frame's rim passes for
   // a root.
   SegmentationOptions off;
   off.non_roots.frames = false;
   off.non_roots.straight_edges = false;
   off.remove_border_objects = false;
-  EXPECT_GT(kept_on(segment_roots(scene.photo, off), frame), 100);
+  const Segmentation s = expect_dropped(scene, frame, off);
+  EXPECT_FALSE(s.substrate.empty());
+  EXPECT_EQ(s.polarity, Polarity::dark);
 }
 
 TEST(NonRoot, CalibrationDiscWholeOrCutIsDroppedAndGivesTheScale) {
@@ -101,8 +117,7 @@ TEST(NonRoot, CalibrationDiscWholeOrCutIsDroppedAndGivesTheScale) {
   cv::circle(disc, {360, 120}, 36, 255, cv::FILLED, cv::LINE_AA);
   cv::circle(half, {0, 420}, 30, 255, cv::FILLED, cv::LINE_AA);  // cut by the left border
   scene.photo.setTo(cv::Scalar(245, 245, 245), disc | half);
-  testing::add_grain(scene.photo, 3);
-  keep_for_inspection(scene.photo, "disc");
+  photograph(scene, 3, "disc");
   const Segmentation s = segment_roots(scene.photo);
   EXPECT_EQ(kept_on(s, disc), 0);
   EXPECT_EQ(kept_on(s, half), 0);
@@ -137,18 +152,14 @@ TEST(NonRoot, RulerAndLabelWithTextAreDropped) {
   for (int y = 70; y < 470; y += 10)
     cv::line(scene.photo, {kSize.width - 60, y}, {kSize.width - 60 + (y % 50 ? 8 : 14), y}, cv::Scalar(20, 20, 20), 1);
   cv::putText(scene.photo, "OSR 12", {50, 555}, cv::FONT_HERSHEY_SIMPLEX, 0.9, cv::Scalar(20, 20, 20), 2);
-  testing::add_grain(scene.photo, 4);
-  keep_for_inspection(scene.photo, "ruler_label");
-  const Segmentation s = segment_roots(scene.photo);
-  EXPECT_EQ(kept_on(s, ruler), 0);
-  EXPECT_EQ(kept_on(s, label), 0);
-  EXPECT_GE(share_removed_as(s, ruler | label, RemovalReason::label), 0.5);
-  expect_roots_kept(scene, s);
+  photograph(scene, 4, "ruler_label");
   // Negative control: without the label rules (rectangles, and rows of letters) they are kept.
   SegmentationOptions off;
   off.non_roots.labels = false;
   off.non_roots.handwriting = false;
-  EXPECT_GT(kept_on(segment_roots(scene.photo, off), ruler | label), 100);
+  const Segmentation s = expect_dropped(scene, ruler | label, off, {.reason = RemovalReason::label});
+  EXPECT_EQ(kept_on(s, ruler), 0);
+  EXPECT_EQ(kept_on(s, label), 0);
 }
 
 TEST(NonRoot, HandwritingOnTheSubstrateIsDropped) {
@@ -157,14 +168,10 @@ TEST(NonRoot, HandwritingOnTheSubstrateIsDropped) {
   cv::Mat writing = empty_like(scene);
   cv::putText(writing, "Col-0 day 7", {30, 600}, cv::FONT_HERSHEY_SCRIPT_SIMPLEX, 1.0, 255, 2, cv::LINE_AA);
   scene.photo.setTo(scene.root, writing > 128);
-  testing::add_grain(scene.photo, 5);
-  keep_for_inspection(scene.photo, "handwriting");
-  const Segmentation s = segment_roots(scene.photo);
-  EXPECT_EQ(kept_on(s, writing > 128), 0);
-  expect_roots_kept(scene, s);
+  photograph(scene, 5, "handwriting");
   SegmentationOptions off;
   off.non_roots.handwriting = false;
-  EXPECT_GT(kept_on(segment_roots(scene.photo, off), writing > 128), 0);
+  expect_dropped(scene, writing > 128, off, {.min_kept_without_rules = 0});
 }
 
 TEST(NonRoot, SeedAtTheTopOfTheRootIsDropped) {
@@ -173,15 +180,10 @@ TEST(NonRoot, SeedAtTheTopOfTheRootIsDropped) {
   cv::Mat seed = empty_like(scene);
   cv::ellipse(seed, cv::Point(cvRound(base.x), cvRound(base.y) - 10), {22, 15}, 20, 0, 360, 255, cv::FILLED, cv::LINE_AA);
   scene.photo.setTo(cv::Scalar(150, 190, 215), seed);  // a pale tan seed coat
-  testing::add_grain(scene.photo, 6);
-  keep_for_inspection(scene.photo, "seed");
-  const Segmentation s = segment_roots(scene.photo);
-  EXPECT_EQ(kept_on(s, seed), 0);
-  EXPECT_GE(share_removed_as(s, seed, RemovalReason::seed), 0.5);
-  expect_roots_kept(scene, s, 0.93);
+  photograph(scene, 6, "seed");
   SegmentationOptions off;
   off.non_roots.seeds = false;
-  EXPECT_GT(kept_on(segment_roots(scene.photo, off), seed), 100);
+  expect_dropped(scene, seed, off, {.reason = RemovalReason::seed, .min_root_recall = 0.93});
 }
 
 TEST(NonRoot, GreenShootIsDropped) {
@@ -192,15 +194,10 @@ TEST(NonRoot, GreenShootIsDropped) {
   testing::draw_polyline(shoot, stem, 255, 7);
   cv::ellipse(shoot, cv::Point(cvRound(base.x) - 30, cvRound(base.y) - 150), {28, 9}, -15, 0, 360, 255, cv::FILLED);
   scene.photo.setTo(cv::Scalar(40, 150, 60), shoot);
-  testing::add_grain(scene.photo, 7);
-  keep_for_inspection(scene.photo, "shoot");
-  const Segmentation s = segment_roots(scene.photo);
-  EXPECT_EQ(kept_on(s, shoot), 0);
-  EXPECT_GE(share_removed_as(s, shoot, RemovalReason::shoot), 0.5);
-  expect_roots_kept(scene, s, 0.93);
+  photograph(scene, 7, "shoot");
   SegmentationOptions off;
   off.non_roots.shoots = false;
-  EXPECT_GT(kept_on(segment_roots(scene.photo, off), shoot), 100);
+  expect_dropped(scene, shoot, off, {.reason = RemovalReason::shoot, .min_root_recall = 0.93});
 }
 
 TEST(NonRoot, ExcludeAboveYAndRoiDropWhatNoRuleCanKnow) {
@@ -209,8 +206,7 @@ TEST(NonRoot, ExcludeAboveYAndRoiDropWhatNoRuleCanKnow) {
   cv::Mat thread = empty_like(scene);
   testing::draw_polyline(thread, {{60, 40}, {200, 70}, {300, 60}, {420, 90}}, 255, 3);
   scene.photo.setTo(scene.root, thread);
-  testing::add_grain(scene.photo, 8);
-  keep_for_inspection(scene.photo, "exclude");
+  photograph(scene, 8, "exclude");
   EXPECT_GT(kept_on(segment_roots(scene.photo), thread), 100);  // no rule knows it
   SegmentationOptions o;
   o.exclude_above_y_px = 150;
@@ -227,8 +223,7 @@ TEST(NonRoot, FaintThinLateralsAreFound) {
   r.lateral_contrast = 0.33;
   r.laterals = 12;
   Scene scene = testing::make_scene(kSize, Background::blue_paper, r);
-  testing::add_grain(scene.photo, 9);
-  keep_for_inspection(scene.photo, "faint");
+  photograph(scene, 9, "faint");
   const Segmentation s = segment_roots(scene.photo);
   const std::vector<std::vector<cv::Point2d>> laterals(scene.roots.begin() + 1, scene.roots.end());
   EXPECT_GE(testing::centreline_recall(laterals, s.mask), 0.9);

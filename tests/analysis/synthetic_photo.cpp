@@ -4,35 +4,9 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "tests/analysis/centreline.hpp"
+
 namespace rootdem::analysis::testing {
-
-namespace {
-
-std::vector<cv::Point2d> wander(cv::Point2d p, double angle, int steps, double step, double jitter, cv::RNG& rng,
-                                cv::Size size) {
-  std::vector<cv::Point2d> line{p};
-  for (int i = 0; i < steps; ++i) {
-    angle += rng.gaussian(jitter);
-    p += step * cv::Point2d(std::cos(angle), std::sin(angle));
-    if (p.x < 20 || p.y < 20 || p.x > size.width - 20 || p.y > size.height - 20) break;
-    line.push_back(p);
-  }
-  return line;
-}
-
-double length_of(const std::vector<cv::Point2d>& line) {
-  double l = 0;
-  for (std::size_t i = 1; i < line.size(); ++i) l += cv::norm(line[i] - line[i - 1]);
-  return l;
-}
-
-void draw(cv::Mat& img, const std::vector<cv::Point2d>& line, const cv::Scalar& colour, int thickness) {
-  for (std::size_t i = 1; i < line.size(); ++i)
-    cv::line(img, cv::Point(cvRound(line[i - 1].x * 16), cvRound(line[i - 1].y * 16)),
-             cv::Point(cvRound(line[i].x * 16), cvRound(line[i].y * 16)), colour, thickness, cv::LINE_AA, 4);
-}
-
-}  // namespace
 
 SyntheticPhoto synthetic_root_photo(cv::Size size, Look look, unsigned seed, bool distractors) {
   cv::RNG rng(seed);
@@ -43,17 +17,17 @@ SyntheticPhoto synthetic_root_photo(cv::Size size, Look look, unsigned seed, boo
   s.photo = cv::Mat(size, CV_8UC3, paper);
   const double scale = std::min(size.width, size.height) / 1000.0;
 
-  std::vector<cv::Point2d> main = wander({size.width * 0.5, size.height * 0.06}, CV_PI / 2, 400, 4.0 * scale, 0.04, rng, size);
+  std::vector<cv::Point2d> main = wander({size.width * 0.5, size.height * 0.06}, CV_PI / 2, 400, 4.0 * scale, 0.04, rng, size, 20);
   s.roots.push_back(main);
   for (std::size_t i = 12; i + 10 < main.size(); i += 14) {
     const double side = (i / 14) % 2 ? 1.0 : -1.0;
-    s.roots.push_back(wander(main[i], CV_PI / 2 + side * rng.uniform(0.9, 1.3), rng.uniform(20, 70), 4.0 * scale, 0.06, rng, size));
+    s.roots.push_back(wander(main[i], CV_PI / 2 + side * rng.uniform(0.9, 1.3), rng.uniform(20, 70), 4.0 * scale, 0.06, rng, size, 20));
   }
   const int main_width = std::max(3, static_cast<int>(std::lround(6 * scale)));
   const int lateral_width = std::max(2, static_cast<int>(std::lround(3 * scale)));
   for (std::size_t r = 0; r < s.roots.size(); ++r) {
-    draw(s.photo, s.roots[r], root, r == 0 ? main_width : lateral_width);
-    s.length_px += length_of(s.roots[r]);
+    draw_polyline(s.photo, s.roots[r], root, r == 0 ? main_width : lateral_width);
+    s.length_px += polyline_length_px(s.roots[r]);
   }
   if (distractors) {
     cv::circle(s.photo, {size.width / 6, size.height / 8}, static_cast<int>(40 * scale), root, cv::FILLED, cv::LINE_AA);

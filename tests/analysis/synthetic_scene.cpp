@@ -6,35 +6,6 @@
 
 namespace rootdem::analysis::testing {
 
-namespace {
-
-std::vector<cv::Point2d> wander(cv::Point2d p, double angle, int steps, double step, double jitter, cv::RNG& rng,
-                                cv::Size size, double margin) {
-  std::vector<cv::Point2d> line{p};
-  for (int i = 0; i < steps; ++i) {
-    angle += rng.gaussian(jitter);
-    p += step * cv::Point2d(std::cos(angle), std::sin(angle));
-    if (p.x < margin || p.y < margin || p.x > size.width - margin || p.y > size.height - margin) break;
-    line.push_back(p);
-  }
-  return line;
-}
-
-double length_of(const std::vector<cv::Point2d>& line) {
-  double l = 0;
-  for (std::size_t i = 1; i < line.size(); ++i) l += cv::norm(line[i] - line[i - 1]);
-  return l;
-}
-
-}  // namespace
-
-void draw_polyline(cv::Mat& image, const std::vector<cv::Point2d>& line, const cv::Scalar& colour, double width_px) {
-  const int thickness = std::max(1, static_cast<int>(std::lround(width_px)));
-  for (std::size_t i = 1; i < line.size(); ++i)
-    cv::line(image, cv::Point(cvRound(line[i - 1].x * 16), cvRound(line[i - 1].y * 16)),
-             cv::Point(cvRound(line[i].x * 16), cvRound(line[i].y * 16)), colour, thickness, cv::LINE_AA, 4);
-}
-
 void add_grain(cv::Mat& photo, unsigned seed, double sigma) {
   cv::RNG rng(seed * 7919u + 13u);
   cv::Mat grain(photo.size(), CV_16SC3);
@@ -69,7 +40,7 @@ Scene make_scene(cv::Size size, Background background, const SceneRoots& r, doub
   const cv::Scalar faint = s.paper + (s.root - s.paper) * r.lateral_contrast;
   for (std::size_t k = 1; k < s.roots.size(); ++k) draw_polyline(s.photo, s.roots[k], faint, s.widths_px[k]);
   draw_polyline(s.photo, s.roots[0], s.root, s.widths_px[0]);
-  for (const auto& line : s.roots) s.length_px += length_of(line);
+  for (const auto& line : s.roots) s.length_px += polyline_length_px(line);
   cv::GaussianBlur(s.photo, s.photo, cv::Size(), 0.7);
   return s;
 }

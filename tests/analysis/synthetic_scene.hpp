@@ -6,6 +6,8 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "tests/analysis/centreline.hpp"  // draw_polyline for the distractors
+
 namespace rootdem::analysis::testing {
 
 enum class Background { blue_paper, grey_scan };
@@ -34,9 +36,6 @@ Scene make_scene(cv::Size size, Background background, const SceneRoots& roots =
 // Adds photographic grain (normal, `sigma` grey levels): call it once the distractors are drawn,
 // so that they look photographed too.
 void add_grain(cv::Mat& photo, unsigned seed, double sigma = 3.0);
-
-// A polyline drawn anti-aliased, w px wide (sub-pixel precision).
-void draw_polyline(cv::Mat& image, const std::vector<cv::Point2d>& line, const cv::Scalar& colour, double width_px);
 
 // Share of `roots` (centrelines) lying within `tolerance_px` of the mask.
 double centreline_recall(const std::vector<std::vector<cv::Point2d>>& roots, const cv::Mat& mask, double tolerance_px = 3.0);
