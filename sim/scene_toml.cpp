@@ -94,6 +94,16 @@ class Section {
     return node->as_table();
   }
 
+  // Reads the table `key` (absent: every key at its default) with `read(Section&)`, then refuses any
+  // key of it that nothing read. Nested tables are named "outer.key" in messages.
+  template <class Read>
+  void section(const std::string& key, Read&& read) {
+    Section s(subtable(key), nested_ ? name_ + "." + key : key, source_);
+    s.nested_ = true;
+    read(s);
+    s.finish();
+  }
+
   const toml::array* table_array(const std::string& key) {
     const toml::node* node = take(key);
     if (!node) return nullptr;
@@ -141,6 +151,7 @@ class Section {
   std::string name_;
   std::string source_;
   std::set<std::string> used_;
+  bool nested_ = false;  // a table inside a section, not the top level
 };
 
 ContactParams read_contact(Section& s, const ContactParams& d, bool with_friction) {
@@ -150,7 +161,6 @@ ContactParams read_contact(Section& s, const ContactParams& d, bool with_frictio
   c.cn_Ns_m = s.number("cn_Ns_m", d.cn_Ns_m, 0, 1e6, false, "N·s/m");
   c.cs_Ns_m = s.number("cs_Ns_m", d.cs_Ns_m, 0, 1e6, false, "N·s/m");
   if (with_friction) c.mu = s.number("mu", d.mu, 0, 10);
-  s.finish();
   return c;
 }
 
@@ -161,7 +171,7 @@ DampingRule damping_rule(const std::string& s) {
 }
 
 // [penetrometer]: the probe of a penetrometer scene (sim/penetrometer_def.hpp).
-void read_penetrometer(Section s, SceneDef& sc) {
+void read_penetrometer(Section& s, SceneDef& sc) {
   auto& p = sc.penetrometer;
   const double width_mm = sc.box.width_m / m_per_mm;
   p.diameter_m = s.number("diameter_mm", p.diameter_m / m_per_mm, 0, width_mm / 2, true, "mm") * m_per_mm;
@@ -175,7 +185,6 @@ void read_penetrometer(Section s, SceneDef& sc) {
   p.max_depth_m = s.number("max_depth_mm", p.max_depth_m / m_per_mm, 0, 1e5, true, "mm") * m_per_mm;
   p.floor_clearance_m = s.number("floor_clearance_mm", p.floor_clearance_m / m_per_mm, 0, 1e5, false, "mm") * m_per_mm;
   p.sample_every_m = s.number("sample_every_mm", p.sample_every_m / m_per_mm, 0, 1000, true, "mm") * m_per_mm;
-  s.finish();
 }
 
 // One [[calibration]] entry: the constant must be a key this scene sets, the quantity one the
@@ -214,15 +223,12 @@ SceneDef read_scene(const toml::table& root, const std::string& source) {
   sc.source = source;
   Section top(&root, "top level", source);
 
-  {
-    Section s(top.subtable("scene"), "scene", source);
+  top.section("scene", [&](Section& s) {
     sc.name = s.text("name", sc.name);
     sc.seed = s.integer("seed", sc.seed, 0, (1ull << 62));
     sc.kind = s.text("kind", "root", {"root", "penetrometer"}) == "penetrometer" ? SceneKind::penetrometer : SceneKind::root;
-    s.finish();
-  }
-  {
-    Section s(top.subtable("box"), "box", source);
+  });
+  top.section("box", [&](Section& s) {
     auto& b = sc.box;
     b.width_m = s.number("width_mm", b.width_m / m_per_mm, 1, 1e5, false, "mm") * m_per_mm;
     b.height_m = s.number("height_mm", b.height_m / m_per_mm, 1, 1e5, false, "mm") * m_per_mm;
@@ -231,10 +237,8 @@ SceneDef read_scene(const toml::table& root, const std::string& source) {
         m_per_mm;
     b.thickness_m = s.number("thickness_mm", b.thickness_m / m_per_mm, 0.01, 1e4, false, "mm") * m_per_mm;
     b.lid = s.boolean("lid", b.lid);
-    s.finish();
-  }
-  {
-    Section s(top.subtable("soil"), "soil", source);
+  });
+  top.section("soil", [&](Section& s) {
     auto& so = sc.soil;
     so.count = static_cast<std::uint32_t>(s.integer("count", so.count, 0, 5'000'000));
     auto radii = s.numbers("radii_mm", {1.0, 0.5, 0.3}, 0.001, 100, 1, 4, "mm");
@@ -261,25 +265,17 @@ SceneDef read_scene(const toml::table& root, const std::string& source) {
       if (std::fabs(total - 1.0) > 1e-6)
         s.fail("layers", *layers, "fractions sum to " + std::to_string(total) + ", allowed 1");
     }
-    s.finish();
-  }
-  {
-    Section s(top.subtable("contacts"), "contacts", source);
+  });
+  top.section("contacts", [&](Section& s) {
     auto& c = sc.contacts;
     const std::string rule = s.text("damping", "pair_critical", {"table", "lighter_mass", "pair_critical"});
     c.damping = damping_rule(rule);
-    Section ss(s.subtable("soil_soil"), "contacts.soil_soil", source);
-    c.soil_soil = read_contact(ss, c.soil_soil, true);
-    Section ws(s.subtable("wall_soil"), "contacts.wall_soil", source);
-    c.wall_soil = read_contact(ws, c.wall_soil, true);
-    Section rs(s.subtable("root_soil"), "contacts.root_soil", source);
-    c.root_soil = read_contact(rs, c.root_soil, true);
-    Section rr(s.subtable("root_root"), "contacts.root_root", source);
-    c.root_root = read_contact(rr, c.root_root, false);
-    s.finish();
-  }
-  {
-    Section s(top.subtable("numerics"), "numerics", source);
+    s.section("soil_soil", [&](Section& t) { c.soil_soil = read_contact(t, c.soil_soil, true); });
+    s.section("wall_soil", [&](Section& t) { c.wall_soil = read_contact(t, c.wall_soil, true); });
+    s.section("root_soil", [&](Section& t) { c.root_soil = read_contact(t, c.root_soil, true); });
+    s.section("root_root", [&](Section& t) { c.root_root = read_contact(t, c.root_root, false); });
+  });
+  top.section("numerics", [&](Section& s) {
     auto& n = sc.numerics;
     n.dt_s = s.number("dt_s", n.dt_s, 0, 1.0, true, "s");
     n.growth_dt_s = s.number("growth_dt_s", n.growth_dt_s, 0, n.dt_s, false, "s (0: dt_s)");
@@ -297,15 +293,11 @@ SceneDef read_scene(const toml::table& root, const std::string& source) {
     n.guard_every_steps = static_cast<std::uint32_t>(s.integer("guard_every_steps", n.guard_every_steps, 1, 1'000'000));
     n.guard_energy_tolerance = s.number("guard_energy_tolerance", n.guard_energy_tolerance, 0, 100, true);
     n.allow_unstable = s.boolean("allow_unstable", n.allow_unstable);
-    s.finish();
-  }
-  {
-    Section s(top.subtable("consolidation"), "consolidation", source);
+  });
+  top.section("consolidation", [&](Section& s) {
     sc.consolidation.duration_s = s.number("duration_s", sc.consolidation.duration_s, 0, 1000, false, "s");
-    s.finish();
-  }
-  {
-    Section s(top.subtable("root"), "root", source);
+  });
+  top.section("root", [&](Section& s) {
     auto& r = sc.root;
     r.enabled = s.boolean("enabled", r.enabled);
     r.n0_x_m = s.number("n0_x_mm", r.n0_x_m / m_per_mm, 0, sc.box.width_m / m_per_mm, true, "mm") * m_per_mm;
@@ -335,31 +327,23 @@ SceneDef read_scene(const toml::table& root, const std::string& source) {
     const std::string reaction = s.text("growth_reaction", r.reaction_on_origin ? "origin" : "neighbour", {"origin", "neighbour"});
     r.reaction_on_origin = reaction == "origin";
     r.direction_span_m = s.number("direction_span_mm", r.direction_span_m / m_per_mm, 0, 1000, false, "mm") * m_per_mm;
-    s.finish();
-  }
-  read_penetrometer(Section(top.subtable("penetrometer"), "penetrometer", source), sc);
-  {
-    Section s(top.subtable("controls"), "controls", source);
+  });
+  top.section("penetrometer", [&](Section& s) { read_penetrometer(s, sc); });
+  top.section("controls", [&](Section& s) {
     sc.controls.root_soil_contacts = s.boolean("root_soil_contacts", sc.controls.root_soil_contacts);
     sc.controls.gravity_after_consolidation = s.boolean("gravity_after_consolidation", sc.controls.gravity_after_consolidation);
-    s.finish();
-  }
-  {
-    Section s(top.subtable("growth"), "growth", source);
+  });
+  top.section("growth", [&](Section& s) {
     sc.growth.duration_s = s.number("duration_s", sc.growth.duration_s, 0, 1000, false, "s");
-    s.finish();
-  }
-  {
-    Section s(top.subtable("sleeping"), "sleeping", source);
+  });
+  top.section("sleeping", [&](Section& s) {
     auto& z = sc.sleep;
     z.enabled = s.boolean("enabled", z.enabled);
     z.velocity_m_s = s.number("velocity_mm_s", z.velocity_m_s / m_per_mm, 0, 1e6, true, "mm/s") * m_per_mm;
     z.quiet_time_s = s.number("quiet_time_s", z.quiet_time_s, 0, 100, false, "s");
     z.wake_radius_m = s.number("wake_radius_mm", z.wake_radius_m / m_per_mm, 0, 1e5, false, "mm") * m_per_mm;
-    s.finish();
-  }
-  {
-    Section s(top.subtable("output"), "output", source);
+  });
+  top.section("output", [&](Section& s) {
     auto& o = sc.output;
     o.times_s = s.numbers("times_s", o.times_s, -1e-12, sc.growth.duration_s + 1e-12, 0, 10'000, "s");
     for (std::size_t k = 1; k < o.times_s.size(); ++k)
@@ -371,25 +355,20 @@ SceneDef read_scene(const toml::table& root, const std::string& source) {
     o.analysis_scale_px_per_mm = s.number("analysis_scale_px_per_mm", o.analysis_scale_px_per_mm, 0.5, 50, false, "px/mm");
     o.render = s.boolean("render", o.render);
     o.movie = s.boolean("movie", o.movie);
-    s.finish();
-  }
-  {
-    Section s(top.subtable("time_scale"), "time_scale", source);
+  });
+  top.section("time_scale", [&](Section& s) {
     sc.time_scale.exp_h_per_sim_s = s.number("exp_h_per_sim_s", sc.time_scale.exp_h_per_sim_s, 0, 1e12, true, "h/s");
-    s.finish();
-  }
-  {
-    // [bed]: start from a bed settled by another engine (sim/bed_import.hpp). A relative path is
-    // taken from the scene file's folder.
-    Section s(top.subtable("bed"), "bed", source);
+  });
+  // [bed]: start from a bed settled by another engine (sim/bed_import.hpp). A relative path is
+  // taken from the scene file's folder.
+  top.section("bed", [&](Section& s) {
     const std::string data = s.text("from_lammps_data", "");
     if (!data.empty()) {
       const std::filesystem::path p(data);
       sc.bed.from_lammps_data = p.is_absolute() ? p : std::filesystem::path(source).parent_path() / p;
     }
     sc.bed.resettle_s = s.number("resettle_s", sc.bed.resettle_s, 0, 100, false, "s");
-    s.finish();
-  }
+  });
   if (const toml::array* entries = top.table_array("calibration"))
     for (std::size_t k = 0; k < entries->size(); ++k)
       sc.calibration.push_back(
