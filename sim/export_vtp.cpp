@@ -83,6 +83,18 @@ void add_array(pugi::xml_node parent, const char* name, int components, const st
   a.append_child(pugi::node_pcdata).set_value(base64(raw).c_str());
 }
 
+// The XML declaration and the VTKFile element of a file of `type` in format `version`; returns the
+// VTKFile element. Every file written here is little-endian.
+pugi::xml_node start_vtk_file(pugi::xml_document& doc, const char* type, const char* version) {
+  pugi::xml_node decl = doc.append_child(pugi::node_declaration);
+  decl.append_attribute("version") = "1.0";
+  pugi::xml_node root = doc.append_child("VTKFile");
+  root.append_attribute("type") = type;
+  root.append_attribute("version") = version;
+  root.append_attribute("byte_order") = "LittleEndian";
+  return root;
+}
+
 std::string save(const pugi::xml_document& doc) {
   std::ostringstream out;
   doc.save(out, "  ", pugi::format_default, pugi::encoding_utf8);
@@ -229,12 +241,7 @@ void write_vtp(const Snapshot& s, const fs::path& path) {
   }
 
   pugi::xml_document doc;
-  pugi::xml_node decl = doc.append_child(pugi::node_declaration);
-  decl.append_attribute("version") = "1.0";
-  pugi::xml_node root = doc.append_child("VTKFile");
-  root.append_attribute("type") = "PolyData";
-  root.append_attribute("version") = "1.0";
-  root.append_attribute("byte_order") = "LittleEndian";
+  pugi::xml_node root = start_vtk_file(doc, "PolyData", "1.0");
   root.append_attribute("header_type") = "UInt64";
   pugi::xml_node poly = root.append_child("PolyData");
   pugi::xml_node field = poly.append_child("FieldData");
@@ -272,12 +279,7 @@ void write_vtp(const Snapshot& s, const fs::path& path) {
 
 void write_pvd(const std::vector<PvdEntry>& entries, const fs::path& path) {
   pugi::xml_document doc;
-  pugi::xml_node decl = doc.append_child(pugi::node_declaration);
-  decl.append_attribute("version") = "1.0";
-  pugi::xml_node root = doc.append_child("VTKFile");
-  root.append_attribute("type") = "Collection";
-  root.append_attribute("version") = "0.1";
-  root.append_attribute("byte_order") = "LittleEndian";
+  pugi::xml_node root = start_vtk_file(doc, "Collection", "0.1");
   pugi::xml_node collection = root.append_child("Collection");
   for (const auto& e : entries) {
     pugi::xml_node d = collection.append_child("DataSet");
