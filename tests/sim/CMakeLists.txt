@@ -16,6 +16,8 @@ add_executable(sim_tests
   test_simulation_resume.cpp
   test_stability.cpp
   test_two_disk_collision.cpp
+  bed_folder.cpp
+  sim_scenes.cpp
   sim_test_support.cpp
 )
 target_link_libraries(sim_tests PRIVATE rootdem_sim GTest::gtest_main)

@@ -4,26 +4,13 @@
 
 #include "sim/soil_generation.hpp"
 #include "sim/world.hpp"
+#include "tests/sim/sim_scenes.hpp"
 #include "tests/sim/sim_test_support.hpp"
 
 namespace rootdem {
 
-namespace {
-
-SceneDef falling_bed(DampingRule rule) {
-  SceneDef s = test::empty_scene();
-  s.box.width_m = 0.03;
-  s.box.generation_height_m = 0.06;
-  s.soil.count = 150;
-  s.numerics.gravity_m_s2 = 9.81;
-  s.contacts.damping = rule;
-  return s;
-}
-
-}  // namespace
-
 TEST(Energy, NeverRisesInADampedBed) {
-  const SceneDef scene = falling_bed(DampingRule::PairCritical);
+  const SceneDef scene = test::dropped_bed(150, DampingRule::PairCritical);
   World world(scene);
   place_soil(world, scene, {});
   double previous = world.energy().total();
@@ -39,7 +26,7 @@ TEST(Energy, NeverRisesInADampedBed) {
 }
 
 TEST(Energy, ConservedWithoutDampingOrFriction) {
-  SceneDef scene = falling_bed(DampingRule::Table);
+  SceneDef scene = test::dropped_bed(150, DampingRule::Table);
   for (auto* c : {&scene.contacts.soil_soil, &scene.contacts.wall_soil}) *c = {c->kn_N_m, 0.0, 0.0, 0.0, 0.0};
   scene.numerics.dt_s = 5e-6;
   World world(scene);

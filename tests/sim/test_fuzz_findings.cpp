@@ -12,10 +12,11 @@
 #include "common/error.hpp"
 #include "sim/bed_cache.hpp"
 #include "sim/cell_grid.hpp"
-#include "sim/scene_toml.hpp"
 #include "sim/simulation.hpp"
 #include "sim/snapshot.hpp"
 #include "sim/world_state_io.hpp"
+#include "tests/sim/bed_folder.hpp"
+#include "tests/sim/sim_scenes.hpp"
 #include "tests/sim/sim_test_support.hpp"
 
 namespace rootdem {
@@ -25,13 +26,11 @@ namespace fs = std::filesystem;
 
 // The tiny scene cut to a dozen elements and a few dozen steps.
 SceneDef small_scene() {
-  std::vector<SceneOverride> o;
-  for (const char* kv : {"box.width_mm=10.0", "box.height_mm=30.0", "box.generation_height_mm=30.0", "soil.count=8",
-                         "consolidation.duration_s=0.0005", "root.n0_x_mm=5.0", "root.n0_y_mm=12.0", "root.initial_elements=4",
-                         "root.zone_elements=[1, 1]", "growth.duration_s=0.0005", "output.times_s=[0.0, 0.0005]",
-                         "output.timeseries_every_s=0.0001", "output.checkpoint_every_s=0.0002", "numerics.threads=1"})
-    o.push_back(parse_override(kv));
-  return load_scene(test::tiny_scene_path(), o);
+  return test::tiny_scene({"box.width_mm=10.0", "box.height_mm=30.0", "box.generation_height_mm=30.0", "soil.count=8",
+                           "consolidation.duration_s=0.0005", "root.n0_x_mm=5.0", "root.n0_y_mm=12.0",
+                           "root.initial_elements=4", "root.zone_elements=[1, 1]", "growth.duration_s=0.0005",
+                           "output.times_s=[0.0, 0.0005]", "output.timeseries_every_s=0.0001",
+                           "output.checkpoint_every_s=0.0002", "numerics.threads=1"});
 }
 
 std::vector<char> bytes_of(const fs::path& p) {
@@ -111,19 +110,15 @@ TEST(FuzzFindings, CheckpointWhoseRootChainNamesASoilElementIsRefused) {
 }
 
 TEST(FuzzFindings, CachedBedWhoseRootChainIsCorruptIsRebuiltNotLoaded) {
-  const fs::path dir = test::temp_dir("fuzz-bed");
+  test::BedFolder beds("fuzz-bed");
   const SceneDef scene = small_scene();
-  SimulationObserver quiet;
-  Simulation first(scene);
-  first.prepare_bed(dir, quiet);
   BinaryWriter world;
-  write_world_state(first.world(), world);
-  patch_u32(bed_path(dir, scene), world.bytes().size() + 8, 0);
-  Simulation second(scene);
-  second.prepare_bed(dir, quiet);
-  EXPECT_FALSE(second.bed().from_cache);
-  EXPECT_NO_THROW(second.grow(quiet));
-  fs::remove_all(dir);
+  write_world_state(beds.prepared(scene)->world(), world);
+  patch_u32(bed_path(beds.path(), scene), world.bytes().size() + 8, 0);
+  const auto second = beds.prepared(scene);
+  EXPECT_FALSE(second->bed().from_cache);
+  SimulationObserver quiet;
+  EXPECT_NO_THROW(second->grow(quiet));
 }
 
 // Found by the fault-injection script: the last byte of each snapshot disk was struct padding,

@@ -14,6 +14,7 @@
 
 #include "sim/soil_generation.hpp"
 #include "sim/world.hpp"
+#include "tests/sim/sim_scenes.hpp"
 #include "tests/sim/sim_test_support.hpp"
 
 namespace rootdem {
@@ -23,13 +24,8 @@ namespace {
 constexpr std::uint64_t kGoldenHash = 0x33e08c361f87b3e9ull;  // Debian 12 g++ 12, x86-64-v3 and default ISA
 
 std::uint64_t deposit(int threads) {
-  SceneDef scene = test::empty_scene();
-  scene.box.width_m = 0.03;
-  scene.box.generation_height_m = 0.06;
-  scene.soil.count = 200;
+  SceneDef scene = test::dropped_bed(200, DampingRule::PairCritical);
   scene.seed = 4711;
-  scene.numerics.gravity_m_s2 = 9.81;
-  scene.contacts.damping = DampingRule::PairCritical;
   scene.numerics.sort_every_rebuilds = 5;
   scene.numerics.parallel_min_elements = 0;  // share even this small bed between the threads
   scene.numerics.threads = static_cast<std::uint32_t>(threads);

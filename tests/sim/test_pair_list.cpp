@@ -6,6 +6,7 @@
 #include "sim/pair_list.hpp"
 #include "sim/soil_generation.hpp"
 #include "sim/world.hpp"
+#include "tests/sim/sim_scenes.hpp"
 #include "tests/sim/sim_test_support.hpp"
 
 namespace rootdem {
@@ -18,10 +19,7 @@ bool same_list(const PairList& a, const PairList& b) {
 
 // 400 disks placed at random in a 30 × 60 mm box, binned, their list built once.
 World placed_world() {
-  SceneDef scene = test::empty_scene();
-  scene.box.width_m = 0.03;
-  scene.box.generation_height_m = 0.06;
-  scene.soil.count = 400;
+  SceneDef scene = test::narrow_box(400);
   scene.seed = 17;
   scene.numerics.parallel_min_elements = 0;
   World world(scene);

@@ -6,9 +6,9 @@
 
 #include "sim/root_bond_law.hpp"
 #include "sim/root_model.hpp"
-#include "sim/scene_toml.hpp"
 #include "sim/simulation.hpp"
 #include "sim/world.hpp"
+#include "tests/sim/sim_scenes.hpp"
 #include "tests/sim/sim_test_support.hpp"
 
 namespace rootdem {
@@ -234,12 +234,7 @@ TEST(RootModel, NewCapIsPlacedAlongTheLastBond) {
 }
 
 TEST(RootModel, RootElementsNeverRotate) {
-  const SceneDef scene = load_scene(test::tiny_scene_path(), {parse_override("soil.count=600"),
-                                                             parse_override("consolidation.duration_s=0.1"),
-                                                             parse_override("root.n0_y_mm=22.0"),
-                                                             parse_override("growth.duration_s=0.02"),
-                                                             parse_override("box.generation_height_mm=70.0"),
-                                                             parse_override("output.times_s=[0.0, 0.02]")});
+  const SceneDef scene = test::short_growth_scene();
   Simulation sim(scene);
   SimulationObserver quiet;
   sim.prepare_bed({}, quiet);

@@ -6,6 +6,7 @@
 #include "sim/root_model.hpp"
 #include "sim/runtime_guard.hpp"
 #include "sim/soil_generation.hpp"
+#include "tests/sim/sim_scenes.hpp"
 #include "tests/sim/sim_test_support.hpp"
 
 namespace rootdem {
@@ -13,14 +14,9 @@ namespace rootdem {
 namespace {
 
 SceneDef small_bed(double dt) {
-  SceneDef s = test::empty_scene();
-  s.box.width_m = 0.03;
-  s.box.generation_height_m = 0.06;
-  s.soil.count = 200;
-  s.numerics.gravity_m_s2 = 9.81;
+  SceneDef s = test::dropped_bed(200, DampingRule::PairCritical);
   s.numerics.dt_s = dt;
   s.numerics.guard_every_steps = 20;
-  s.contacts.damping = DampingRule::PairCritical;
   return s;
 }
 

@@ -6,6 +6,7 @@
 #include "sim/pair_list.hpp"
 #include "sim/soil_generation.hpp"
 #include "sim/world.hpp"
+#include "tests/sim/sim_scenes.hpp"
 #include "tests/sim/sim_test_support.hpp"
 
 namespace rootdem {
@@ -64,11 +65,7 @@ TEST(ShearHistory, FollowsElementsThroughAPermutation) {
 TEST(ShearHistory, SpatialSortKeepsTheBedsPhysics) {
   // With and without re-sorting the elements, a settling bed ends in the same place (the sort only
   // reorders sums, so the states agree to rounding, not bit for bit).
-  SceneDef scene = test::empty_scene();
-  scene.box.width_m = 0.03;
-  scene.box.generation_height_m = 0.06;
-  scene.soil.count = 150;
-  scene.numerics.gravity_m_s2 = 9.81;
+  SceneDef scene = test::dropped_bed(150, DampingRule::Table);
   scene.numerics.sort_every_rebuilds = 0;
   World plain(scene);
   place_soil(plain, scene, {});

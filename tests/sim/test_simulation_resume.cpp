@@ -4,8 +4,9 @@
 
 #include "common/error.hpp"
 
-#include "sim/scene_toml.hpp"
 #include "sim/simulation.hpp"
+#include "tests/sim/bed_folder.hpp"
+#include "tests/sim/sim_scenes.hpp"
 #include "tests/sim/sim_test_support.hpp"
 
 namespace rootdem {
@@ -30,52 +31,44 @@ class KillAtCheckpoint : public SimulationObserver {
 };
 
 SceneDef resume_scene() {
-  return load_scene(test::tiny_scene_path(), {parse_override("soil.count=600"), parse_override("consolidation.duration_s=0.1"),
-                                             parse_override("root.n0_y_mm=22.0"), parse_override("growth.duration_s=0.03"),
-                                             parse_override("output.times_s=[0.0, 0.015, 0.03]"), parse_override("box.generation_height_mm=70.0"),
-                                             parse_override("output.checkpoint_every_s=0.01")});
+  return test::tiny_scene({"soil.count=600", "consolidation.duration_s=0.1", "root.n0_y_mm=22.0", "growth.duration_s=0.03",
+                           "output.times_s=[0.0, 0.015, 0.03]", "box.generation_height_mm=70.0",
+                           "output.checkpoint_every_s=0.01"});
 }
 
 }  // namespace
 
 TEST(Resume, SameFinalStateAsAnUninterruptedRun) {
-  const auto dir = test::temp_dir("resume");
+  test::BedFolder beds("resume");
   const SceneDef scene = resume_scene();
   SimulationObserver quiet;
-  Simulation whole(scene);
-  whole.prepare_bed(dir, quiet);
-  whole.grow(quiet);
+  const auto whole = beds.prepared(scene);
+  whole->grow(quiet);
 
-  Simulation killed(scene);
-  killed.prepare_bed(dir, quiet);
-  KillAtCheckpoint kill(killed, dir / "ck.rdck", 2);
-  EXPECT_THROW(killed.grow(kill), Killed);
+  const auto killed = beds.prepared(scene);
+  KillAtCheckpoint kill(*killed, beds.path() / "ck.rdck", 2);
+  EXPECT_THROW(killed->grow(kill), Killed);
 
   Simulation resumed(scene);
-  resumed.load_checkpoint(dir / "ck.rdck");
+  resumed.load_checkpoint(beds.path() / "ck.rdck");
   EXPECT_NEAR(resumed.growth_time_s(), 0.02, 1e-12) << "checkpoints at 0.01 s and 0.02 s; killed after the second";
   resumed.grow(quiet);
-  EXPECT_EQ(test::state_hash(resumed.world()), test::state_hash(whole.world()));
-  ASSERT_EQ(resumed.timeseries().size(), whole.timeseries().size());
-  for (std::size_t k = 0; k < whole.timeseries().size(); ++k) {
-    EXPECT_EQ(resumed.timeseries()[k].tip_depth_mm, whole.timeseries()[k].tip_depth_mm) << k;
-    EXPECT_EQ(resumed.timeseries()[k].cap_reaction_N, whole.timeseries()[k].cap_reaction_N) << k;
+  EXPECT_EQ(test::state_hash(resumed.world()), test::state_hash(whole->world()));
+  ASSERT_EQ(resumed.timeseries().size(), whole->timeseries().size());
+  for (std::size_t k = 0; k < whole->timeseries().size(); ++k) {
+    EXPECT_EQ(resumed.timeseries()[k].tip_depth_mm, whole->timeseries()[k].tip_depth_mm) << k;
+    EXPECT_EQ(resumed.timeseries()[k].cap_reaction_N, whole->timeseries()[k].cap_reaction_N) << k;
   }
-  std::filesystem::remove_all(dir);
 }
 
 TEST(Resume, CheckpointOfAnotherSceneIsRefused) {
-  const auto dir = test::temp_dir("resume-other");
+  test::BedFolder beds("resume-other");
   const SceneDef scene = resume_scene();
-  SimulationObserver quiet;
-  Simulation sim(scene);
-  sim.prepare_bed(dir, quiet);
-  sim.save_checkpoint(dir / "ck.rdck");
+  beds.prepared(scene)->save_checkpoint(beds.path() / "ck.rdck");
   SceneDef other = scene;
   other.seed = 99;
   Simulation wrong(other);
-  EXPECT_THROW(wrong.load_checkpoint(dir / "ck.rdck"), InputError);
-  std::filesystem::remove_all(dir);
+  EXPECT_THROW(wrong.load_checkpoint(beds.path() / "ck.rdck"), InputError);
 }
 
 }  // namespace rootdem
