@@ -10,6 +10,7 @@ add_executable(format_tests
   test_lammps_roundtrip.cpp
   test_snapshot_build.cpp
   test_snapshot_format.cpp
+  snapshot_equality.cpp
   test_vtp.cpp
   ${CMAKE_SOURCE_DIR}/tests/sim/sim_test_support.cpp
 )

@@ -2,12 +2,12 @@
 // version-1 files written before the mechanics were added still read; damaged files are refused.
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <fstream>
 
 #include "common/binary_io.hpp"
 #include "common/error.hpp"
 #include "sim/snapshot_io.hpp"
+#include "tests/formats/snapshot_equality.hpp"
 #include "tests/sim/sim_test_support.hpp"
 
 namespace rootdem {
@@ -52,25 +52,6 @@ Snapshot sample_snapshot() {
   return s;
 }
 
-void expect_same(const Snapshot& a, const Snapshot& b) {
-  EXPECT_EQ(a.t_sim_s, b.t_sim_s);
-  EXPECT_EQ(a.t_exp_h, b.t_exp_h);
-  EXPECT_EQ(a.box_width_mm, b.box_width_mm);
-  EXPECT_EQ(a.box_height_mm, b.box_height_mm);
-  EXPECT_EQ(a.surface_y_mm, b.surface_y_mm);
-  EXPECT_EQ(a.interface_y_mm, b.interface_y_mm);
-  EXPECT_EQ(a.thickness_mm, b.thickness_mm);
-  EXPECT_EQ(a.growth_spring_force_N, b.growth_spring_force_N);
-  EXPECT_EQ(a.root_chain, b.root_chain);
-  ASSERT_EQ(a.disks.size(), b.disks.size());
-  // The records have no padding, so byte equality is field equality.
-  EXPECT_EQ(std::memcmp(a.disks.data(), b.disks.data(), a.disks.size() * sizeof(SnapshotDisk)), 0);
-  ASSERT_EQ(a.contacts.size(), b.contacts.size());
-  EXPECT_EQ(std::memcmp(a.contacts.data(), b.contacts.data(), a.contacts.size() * sizeof(SnapshotContact)), 0);
-  ASSERT_EQ(a.root_bonds.size(), b.root_bonds.size());
-  EXPECT_EQ(std::memcmp(a.root_bonds.data(), b.root_bonds.data(), a.root_bonds.size() * sizeof(SnapshotBond)), 0);
-}
-
 std::vector<char> bytes_of(const std::string& s) { return {s.begin(), s.end()}; }
 
 TEST(SnapshotFormat, Version2KeepsEveryFieldStoredOrCompressed) {
@@ -79,7 +60,7 @@ TEST(SnapshotFormat, Version2KeepsEveryFieldStoredOrCompressed) {
     const Snapshot back = decode_snapshot(bytes_of(encode_snapshot(s, codec)), "sample");
     EXPECT_EQ(back.format_version, 2u);
     EXPECT_TRUE(back.has_mechanics());
-    expect_same(s, back);
+    test::expect_same_snapshot(s, back);
     EXPECT_DOUBLE_EQ(back.disks[7].x_mm, 1.0 + 0.7 * 7 + 7e-13) << "positions are doubles";
   }
   // The same snapshot always gives the same bytes (no uninitialised padding is written).
@@ -90,7 +71,7 @@ TEST(SnapshotFormat, FileRoundTripThroughSaveAndLoad) {
   const auto dir = test::temp_dir("snapshot_v2");
   const Snapshot s = sample_snapshot();
   save_snapshot(s, dir / "snapshots" / "a.snap");
-  expect_same(s, load_snapshot(dir / "snapshots" / "a.snap"));
+  test::expect_same_snapshot(s, load_snapshot(dir / "snapshots" / "a.snap"));
   EXPECT_EQ(list_snapshots(dir).size(), 1u);
 }
 

@@ -11,6 +11,7 @@ add_executable(render_tests
   test_pixel_layout.cpp
   test_render_command.cpp
   test_snapshot_roundtrip.cpp
+  ${CMAKE_SOURCE_DIR}/tests/formats/snapshot_equality.cpp
 )
 target_link_libraries(render_tests PRIVATE rootdem_render nlohmann_json::nlohmann_json GTest::gtest_main)
 # The command tests run the real program.

@@ -15,12 +15,7 @@ namespace fs = std::filesystem;
 using testing::TempDir;
 
 Snapshot bed_at(double t_sim_s, double t_exp_h) {
-  SyntheticBedDef def;
-  def.soil_disks = 600;
-  def.box_width_mm = 40;
-  def.box_height_mm = 40;
-  def.root_elements = 15;
-  Snapshot s = synthetic_bed(def);
+  Snapshot s = synthetic_bed({.soil_disks = 600, .box_width_mm = 40, .box_height_mm = 40, .root_elements = 15});
   s.t_sim_s = t_sim_s;
   s.t_exp_h = t_exp_h;
   return s;

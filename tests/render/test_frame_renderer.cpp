@@ -34,13 +34,8 @@ bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
 }
 
 Snapshot small_bed() {
-  SyntheticBedDef def;
-  def.soil_disks = 1000;
-  def.box_width_mm = 50;
-  def.box_height_mm = 50;
-  def.root_elements = 25;
-  def.interface_y_mm = 20;
-  return synthetic_bed(def);
+  return synthetic_bed(
+      {.soil_disks = 1000, .box_width_mm = 50, .box_height_mm = 50, .root_elements = 25, .interface_y_mm = 20});
 }
 
 TEST(FrameRenderer, SameSnapshotRendersByteIdentically) {

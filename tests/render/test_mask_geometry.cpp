@@ -128,12 +128,8 @@ TEST(MaskGeometry, PhotoAndMaskAgreeOnTheRootAlone) {
 }
 
 TEST(MaskGeometry, PhotoAndMaskAgreeInSoil) {
-  SyntheticBedDef def;
-  def.soil_disks = 3000;
-  def.box_width_mm = 60;
-  def.box_height_mm = 100;
-  def.root_elements = 30;
-  const Snapshot snap = synthetic_bed(def);
+  const Snapshot snap =
+      synthetic_bed({.soil_disks = 3000, .box_width_mm = 60, .box_height_mm = 100, .root_elements = 30});
   FrameRenderer renderer(at_scale(10));
   const cv::Mat photo = renderer.photo(snap);
   const cv::Mat mask = renderer.mask(snap);
@@ -157,12 +153,7 @@ namespace {
 // Point sprites and quads cover the same pixel centres and run the same fragment shader, so the
 // fast path must not change a single byte, including for disks cut by the image edge.
 TEST(MaskGeometry, PointSpritesAndQuadsDrawTheSameBytes) {
-  SyntheticBedDef def;
-  def.soil_disks = 1200;
-  def.box_width_mm = 40;
-  def.box_height_mm = 60;
-  def.root_elements = 40;
-  Snapshot snap = synthetic_bed(def);
+  Snapshot snap = synthetic_bed({.soil_disks = 1200, .box_width_mm = 40, .box_height_mm = 60, .root_elements = 40});
   for (double y : {5.0, 20.0, 35.0}) {
     add_disk(snap, -0.4, y, 1.0, DiskKind::Root);  // centre outside the image, rim inside
     add_disk(snap, 40.6, y, 0.7, DiskKind::Root);

@@ -8,6 +8,7 @@
 #include "render/synthetic_bed.hpp"
 #include "render_test_support.hpp"
 #include "sim/snapshot_io.hpp"
+#include "tests/formats/snapshot_equality.hpp"
 
 namespace rootdem::render {
 namespace {
@@ -16,34 +17,14 @@ using testing::TempDir;
 
 TEST(SnapshotRoundTrip, SaveLoadKeepsEveryField) {
   TempDir tmp("snap");
-  SyntheticBedDef def;
-  def.soil_disks = 500;
-  def.box_width_mm = 30;
-  def.box_height_mm = 40;
-  def.root_elements = 12;
-  def.interface_y_mm = 10;
-  Snapshot s = synthetic_bed(def);
+  Snapshot s = synthetic_bed(
+      {.soil_disks = 500, .box_width_mm = 30, .box_height_mm = 40, .root_elements = 12, .interface_y_mm = 10});
   s.t_sim_s = 0.0125;
   s.t_exp_h = 11.3;
   const auto path = tmp.path() / "snapshots" / "a.snap";
   save_snapshot(s, path);
   const Snapshot back = load_snapshot(path);
-  EXPECT_EQ(back.t_sim_s, s.t_sim_s);
-  EXPECT_EQ(back.t_exp_h, s.t_exp_h);
-  EXPECT_EQ(back.box_width_mm, s.box_width_mm);
-  EXPECT_EQ(back.box_height_mm, s.box_height_mm);
-  EXPECT_EQ(back.surface_y_mm, s.surface_y_mm);
-  EXPECT_EQ(back.interface_y_mm, s.interface_y_mm);
-  EXPECT_EQ(back.root_chain, s.root_chain);
-  ASSERT_EQ(back.disks.size(), s.disks.size());
-  for (std::size_t i = 0; i < s.disks.size(); ++i) {
-    EXPECT_EQ(back.disks[i].x_mm, s.disks[i].x_mm);
-    EXPECT_EQ(back.disks[i].y_mm, s.disks[i].y_mm);
-    EXPECT_EQ(back.disks[i].radius_mm, s.disks[i].radius_mm);
-    EXPECT_EQ(back.disks[i].kind, s.disks[i].kind);
-    EXPECT_EQ(back.disks[i].layer, s.disks[i].layer);
-    EXPECT_EQ(back.disks[i].size_class, s.disks[i].size_class);
-  }
+  test::expect_same_snapshot(s, back);
   RenderOptions o;
   o.scale_px_per_mm = 4;
   FrameRenderer r(o);
