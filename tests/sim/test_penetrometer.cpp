@@ -1,5 +1,5 @@
 // The penetrometer probe's geometry and contact (sim/penetrometer_probe.hpp) and the scene keys the
-// validation report adds: [scene] kind, [penetrometer], [controls], [[calibration]].
+// validation report adds: [scene] kind, [penetrometer], [controls] ([[calibration]]: test_scene_toml.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -111,39 +111,6 @@ TEST(PenetrometerScene, BadProbeKeysAreRefused) {
   EXPECT_NE(error_of("[penetrometer]\nspeed_mm_s = -1.0\n").find("speed_mm_s"), std::string::npos);
   EXPECT_NE(error_of("[penetrometer]\nwidth_mm = 1.0\n").find("unknown key 'width_mm'"), std::string::npos);
   EXPECT_NE(error_of("[controls]\ngravity = false\n").find("unknown key 'gravity'"), std::string::npos);
-}
-
-TEST(CalibrationTable, EntriesAreReadStrictly) {
-  const std::string head = "[root]\nvirtual_spring_kn_N_m = 1000.0\nsupply_limit_mm_s = 1100.0\n";
-  const SceneDef s = parse_scene_text(head +
-                                          "[[calibration]]\nconstant = \"root.supply_limit_mm_s\"\nquantity = \"tip_depth_mm\"\n"
-                                          "at_t_sim_s = 0.20\ntarget = [150.0, 200.0]\n"
-                                          "[[calibration]]\nconstant = \"root.virtual_spring_kn_N_m\"\nquantity = \"root_length_mm\"\n"
-                                          "target = [100.0, 180.0]\n",
-                                      "c.toml", {});
-  ASSERT_EQ(s.calibration.size(), 2u);
-  EXPECT_EQ(s.calibration[0].constant, "root.supply_limit_mm_s");
-  EXPECT_EQ(s.calibration[0].quantity, "tip_depth_mm");
-  ASSERT_TRUE(s.calibration[0].at_t_sim_s);
-  EXPECT_DOUBLE_EQ(*s.calibration[0].at_t_sim_s, 0.20);
-  EXPECT_DOUBLE_EQ(s.calibration[0].target[1], 200.0);
-  EXPECT_FALSE(s.calibration[1].at_t_sim_s);
-
-  const auto entry = [&](const std::string& body) { return error_of(head + "[[calibration]]\n" + body); };
-  EXPECT_NE(entry("constant = \"root.no_such_key\"\nquantity = \"tip_depth_mm\"\ntarget = [1.0, 2.0]\n").find("not a key this scene sets"),
-            std::string::npos);
-  EXPECT_NE(entry("constant = \"root.supply_limit_mm_s\"\nquantity = \"mood\"\ntarget = [1.0, 2.0]\n").find("quantity"),
-            std::string::npos);
-  EXPECT_NE(entry("constant = \"root.supply_limit_mm_s\"\nquantity = \"tortuosity\"\nat_t_sim_s = 0.1\ntarget = [1.0, 2.0]\n")
-                .find("timeseries.csv column"),
-            std::string::npos);
-  EXPECT_NE(entry("constant = \"root.supply_limit_mm_s\"\nquantity = \"tip_depth_mm\"\ntarget = [2.0, 1.0]\n").find("low <= high"),
-            std::string::npos);
-  EXPECT_NE(entry("constant = \"root.supply_limit_mm_s\"\nquantity = \"tip_depth_mm\"\ntarget = [1.0, 2.0, 3.0]\n").find("target"),
-            std::string::npos);
-  EXPECT_NE(entry("constant = \"root.supply_limit_mm_s\"\nquantity = \"tip_depth_mm\"\ntarget = [1.0, 2.0]\nnote = \"x\"\n")
-                .find("unknown key 'note'"),
-            std::string::npos);
 }
 
 }  // namespace rootdem

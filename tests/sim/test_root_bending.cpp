@@ -40,6 +40,11 @@ struct Chain3 {
     world.particles().props.flags[root.chain()[k]] |= kFlagFixed;
     world.particles().refresh_inverse(root.chain()[k]);
   }
+  // Rest length of the bond from element k to element k + 1.
+  double bond_rest_length_m(std::size_t k) const {
+    const auto& radius = world.particles().props.radius_m;
+    return bond_rest_length(radius[root.chain()[k]], radius[root.chain()[k + 1]]);
+  }
   // Forces of the current positions: one step of 1e-12 s computes them and moves nothing measurable.
   void forces() {
     world.set_dt(1e-12);
@@ -82,10 +87,8 @@ TEST(RootBending, EndElementOfAThreeElementChainHasStiffnessEIOverLCubed) {
   Chain3 c(ei);
   c.hold(1);
   auto& s = c.world.particles().state;
-  const auto& p = c.world.particles().props;
   const auto& ch = c.root.chain();
-  const double l01 = bond_rest_length(p.radius_m[ch[0]], p.radius_m[ch[1]]);
-  const double l12 = bond_rest_length(p.radius_m[ch[1]], p.radius_m[ch[2]]);
+  const double l01 = c.bond_rest_length_m(0), l12 = c.bond_rest_length_m(1);
   s.x[ch[2]] = s.x[ch[1]] + l12 * std::sin(phi);
   s.y[ch[2]] = s.y[ch[1]] - l12 * std::cos(phi);
   c.forces();
@@ -101,10 +104,8 @@ TEST(RootBending, MiddleElementWithBothEndsHeldHasStiffnessFourEIOverLCubed) {
   Chain3 c(ei);
   c.hold(2);
   auto& s = c.world.particles().state;
-  const auto& p = c.world.particles().props;
   const auto& ch = c.root.chain();
-  const double l01 = bond_rest_length(p.radius_m[ch[0]], p.radius_m[ch[1]]);
-  const double l12 = bond_rest_length(p.radius_m[ch[1]], p.radius_m[ch[2]]);
+  const double l01 = c.bond_rest_length_m(0), l12 = c.bond_rest_length_m(1);
   s.x[ch[1]] += delta;
   c.forces();
   // θ = δ/l01 + δ/l12 (small δ); F = k_θ·θ·(1/l01 + 1/l12).

@@ -1,6 +1,7 @@
 // Scene files: every mistake is refused with the file, the line, the key and the allowed range.
 #include <cmath>
 #include <gtest/gtest.h>
+#include <utility>
 
 #include "common/error.hpp"
 #include "sim/scene_toml.hpp"
@@ -109,21 +110,20 @@ target = [0.0, 1000.0]
   EXPECT_DOUBLE_EQ(s.calibration[0].target[0], 150.0);
   EXPECT_DOUBLE_EQ(s.calibration[0].target[1], 200.0);
   EXPECT_FALSE(s.calibration[1].at_t_sim_s) << "a whole-run quantity";
+  // Each bad entry is refused with its reason.
   const std::string head = "[root]\nvirtual_spring_kn_N_m = 500.0\n[[calibration]]\n";
-  EXPECT_NE(error_of(head + "constant = \"root.nope\"\nquantity = \"tip_depth_mm\"\ntarget = [1.0, 2.0]\n").find("is not a key this scene sets"),
-            std::string::npos);
-  EXPECT_NE(error_of(head + "constant = \"root.virtual_spring_kn_N_m\"\nquantity = \"Tip Depth\"\ntarget = [1.0, 2.0]\n")
-                .find("is not a summary.json number"),
-            std::string::npos);
-  EXPECT_NE(error_of(head + "constant = \"root.virtual_spring_kn_N_m\"\nquantity = \"tip_depth_mm\"\ntarget = [2.0, 1.0]\n").find("low <= high"),
-            std::string::npos);
-  EXPECT_NE(error_of(head + "constant = \"root.virtual_spring_kn_N_m\"\nquantity = \"tip_depth_mm\"\n").find("target"), std::string::npos);
-  EXPECT_NE(error_of(head + "constant = \"root.virtual_spring_kn_N_m\"\nquantity = \"tip_depth_mm\"\ntarget = [1.0, 2.0]\nunit = \"mm\"\n")
-                .find("unknown key 'unit'"),
-            std::string::npos);
-  EXPECT_NE(error_of(head + "constant = \"root.virtual_spring_kn_N_m\"\nquantity = \"tip_depth_mm\"\nat_t_sim_s = 1.0e5\ntarget = [1.0, 2.0]\n")
-                .find("at_t_sim_s"),
-            std::string::npos);
+  const std::string spring = "constant = \"root.virtual_spring_kn_N_m\"\n";
+  const std::pair<std::string, const char*> refused[] = {
+      {"constant = \"root.nope\"\nquantity = \"tip_depth_mm\"\ntarget = [1.0, 2.0]\n", "is not a key this scene sets"},
+      {spring + "quantity = \"Tip Depth\"\ntarget = [1.0, 2.0]\n", "is not a summary.json number"},
+      {spring + "quantity = \"tortuosity\"\nat_t_sim_s = 0.1\ntarget = [1.0, 2.0]\n", "timeseries.csv column"},
+      {spring + "quantity = \"tip_depth_mm\"\ntarget = [2.0, 1.0]\n", "low <= high"},
+      {spring + "quantity = \"tip_depth_mm\"\n", "target"},
+      {spring + "quantity = \"tip_depth_mm\"\ntarget = [1.0, 2.0, 3.0]\n", "target"},
+      {spring + "quantity = \"tip_depth_mm\"\ntarget = [1.0, 2.0]\nunit = \"mm\"\n", "unknown key 'unit'"},
+      {spring + "quantity = \"tip_depth_mm\"\nat_t_sim_s = 1.0e5\ntarget = [1.0, 2.0]\n", "at_t_sim_s"},
+  };
+  for (const auto& [entry, reason] : refused) EXPECT_NE(error_of(head + entry).find(reason), std::string::npos) << entry;
 }
 
 TEST(SceneToml, ShippedScenesCalibrateEachFreeConstantOnANamedQuantity) {
