@@ -26,11 +26,13 @@ struct LammpsAtom {
   double density_kg_m3 = 0;   // as LAMMPS stores it: mass / (4/3·π·r³)
   double x_m = 0, y_m = 0, z_m = 0;
   int ix = 0, iy = 0, iz = 0; // image flags (0 unless written)
+  friend bool operator==(const LammpsAtom&, const LammpsAtom&) = default;
 };
 
 struct LammpsVelocity {
   double vx_m_s = 0, vy_m_s = 0, vz_m_s = 0;
   double wx_rad_s = 0, wy_rad_s = 0, wz_rad_s = 0;  // angular velocity, counter-clockwise positive
+  friend bool operator==(const LammpsVelocity&, const LammpsVelocity&) = default;
 };
 
 struct LammpsData {

@@ -74,22 +74,11 @@ TEST(LammpsData, SnapshotExportKeepsTypesMassesPositionsAndVelocities) {
 TEST(LammpsData, TextRoundTripIsBitExact) {
   const LammpsData d = lammps_data_from_snapshot(bed_snapshot());
   const LammpsData back = parse_lammps_data(format_lammps_data(d), "round.data");
-  ASSERT_EQ(back.atoms.size(), d.atoms.size());
-  ASSERT_EQ(back.velocities.size(), d.velocities.size());
   EXPECT_EQ(back.atom_types, d.atom_types);
   EXPECT_EQ(back.xhi_m, d.xhi_m);
   EXPECT_EQ(back.zlo_m, d.zlo_m);
-  for (std::size_t i = 0; i < d.atoms.size(); ++i) {
-    const auto &a = d.atoms[i], &b = back.atoms[i];
-    EXPECT_EQ(a.id, b.id);
-    EXPECT_EQ(a.type, b.type);
-    EXPECT_EQ(a.diameter_m, b.diameter_m);
-    EXPECT_EQ(a.density_kg_m3, b.density_kg_m3);
-    EXPECT_EQ(a.x_m, b.x_m);
-    EXPECT_EQ(a.y_m, b.y_m);
-    EXPECT_EQ(d.velocities[i].vx_m_s, back.velocities[i].vx_m_s);
-    EXPECT_EQ(d.velocities[i].wz_rad_s, back.velocities[i].wz_rad_s);
-  }
+  EXPECT_EQ(back.atoms, d.atoms) << "every field of every atom";
+  EXPECT_EQ(back.velocities, d.velocities);
 }
 
 TEST(LammpsData, ReadsWhatLammpsWriteDataWrites) {
