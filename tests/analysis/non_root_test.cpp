@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <optional>
+#include <ostream>
 #include <string>
 
 #include "analysis/analyze.hpp"
@@ -174,31 +175,55 @@ TEST(NonRoot, HandwritingOnTheSubstrateIsDropped) {
   expect_dropped(scene, writing > 128, off, {.min_kept_without_rules = 0});
 }
 
-TEST(NonRoot, SeedAtTheTopOfTheRootIsDropped) {
-  Scene scene = testing::make_scene(kSize, Background::blue_paper, {}, 0.15);
-  const cv::Point2d base = scene.roots[0].front();
-  cv::Mat seed = empty_like(scene);
-  cv::ellipse(seed, cv::Point(cvRound(base.x), cvRound(base.y) - 10), {22, 15}, 20, 0, 360, 255, cv::FILLED, cv::LINE_AA);
-  scene.photo.setTo(cv::Scalar(150, 190, 215), seed);  // a pale tan seed coat
-  photograph(scene, 6, "seed");
-  SegmentationOptions off;
-  off.non_roots.seeds = false;
-  expect_dropped(scene, seed, off, {.reason = RemovalReason::seed, .min_root_recall = 0.93});
+// What grows from the top of the root: drawn into its own mask around the root's first point.
+struct AtTheRootsTop {
+  const char* name;
+  Background background;
+  double top_fraction;  // where the main root starts
+  void (*draw)(cv::Mat& mask, cv::Point2d base);
+  cv::Scalar colour;
+  unsigned grain_seed;
+  bool NonRootOptions::*rule;
+  RemovalReason reason;
+};
+
+// GoogleTest names each case by this (and not by its bytes, which hold addresses).
+void PrintTo(const AtTheRootsTop& thing, std::ostream* out) { *out << thing.name; }
+
+void draw_seed(cv::Mat& mask, cv::Point2d base) {
+  cv::ellipse(mask, cv::Point(cvRound(base.x), cvRound(base.y) - 10), {22, 15}, 20, 0, 360, 255, cv::FILLED, cv::LINE_AA);
 }
 
-TEST(NonRoot, GreenShootIsDropped) {
-  Scene scene = testing::make_scene(kSize, Background::grey_scan, {}, 0.3);
-  const cv::Point2d base = scene.roots[0].front();
-  cv::Mat shoot = empty_like(scene);
+void draw_shoot(cv::Mat& mask, cv::Point2d base) {
   const std::vector<cv::Point2d> stem{base, base + cv::Point2d(5, -60), base + cv::Point2d(-10, -150)};
-  testing::draw_polyline(shoot, stem, 255, 7);
-  cv::ellipse(shoot, cv::Point(cvRound(base.x) - 30, cvRound(base.y) - 150), {28, 9}, -15, 0, 360, 255, cv::FILLED);
-  scene.photo.setTo(cv::Scalar(40, 150, 60), shoot);
-  photograph(scene, 7, "shoot");
-  SegmentationOptions off;
-  off.non_roots.shoots = false;
-  expect_dropped(scene, shoot, off, {.reason = RemovalReason::shoot, .min_root_recall = 0.93});
+  testing::draw_polyline(mask, stem, 255, 7);
+  cv::ellipse(mask, cv::Point(cvRound(base.x) - 30, cvRound(base.y) - 150), {28, 9}, -15, 0, 360, 255, cv::FILLED);
 }
+
+class AtTheTopOfTheRoot : public ::testing::TestWithParam<AtTheRootsTop> {};
+
+TEST_P(AtTheTopOfTheRoot, IsDropped) {
+  const AtTheRootsTop& thing = GetParam();
+  Scene scene = testing::make_scene(kSize, thing.background, {}, thing.top_fraction);
+  cv::Mat mask = empty_like(scene);
+  thing.draw(mask, scene.roots[0].front());
+  scene.photo.setTo(thing.colour, mask);
+  photograph(scene, thing.grain_seed, thing.name);
+  SegmentationOptions off;
+  off.non_roots.*thing.rule = false;
+  expect_dropped(scene, mask, off, {.reason = thing.reason, .min_root_recall = 0.93});
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    NonRoot, AtTheTopOfTheRoot,
+    ::testing::Values(
+        // A pale tan seed coat.
+        AtTheRootsTop{"seed", Background::blue_paper, 0.15, draw_seed, cv::Scalar(150, 190, 215), 6,
+                      &NonRootOptions::seeds, RemovalReason::seed},
+        // A green stem with a leaf.
+        AtTheRootsTop{"shoot", Background::grey_scan, 0.3, draw_shoot, cv::Scalar(40, 150, 60), 7,
+                      &NonRootOptions::shoots, RemovalReason::shoot}),
+    [](const ::testing::TestParamInfo<AtTheRootsTop>& info) { return std::string(info.param.name); });
 
 TEST(NonRoot, ExcludeAboveYAndRoiDropWhatNoRuleCanKnow) {
   Scene scene = testing::make_scene(kSize, Background::blue_paper, {}, 0.3);
