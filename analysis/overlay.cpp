@@ -22,15 +22,19 @@ void paint(cv::Mat& bgr, const cv::Mat& layer, cv::Point origin, int stroke, con
 
 }  // namespace
 
-cv::Mat render_overlay(const Analysis& a) {
+cv::Mat dimmed_bgr(const cv::Mat& image, double brightness) {
   cv::Mat bgr;
-  if (a.images.image.channels() == 1) {
-    cv::cvtColor(a.images.image, bgr, cv::COLOR_GRAY2BGR);
+  if (image.channels() == 1) {
+    cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR);
   } else {
-    bgr = a.images.image.clone();
+    bgr = image.clone();
   }
-  // Dimmed so that the drawing stands out on bright roots and white masks alike.
-  bgr.convertTo(bgr, -1, 0.6, 0);
+  bgr.convertTo(bgr, -1, brightness, 0);
+  return bgr;
+}
+
+cv::Mat render_overlay(const Analysis& a) {
+  cv::Mat bgr = dimmed_bgr(a.images.image, 0.6);
   const int stroke = stroke_for(bgr.size());
   const cv::Point o = a.images.origin;
   paint(bgr, a.images.trace, o, stroke + 2, cv::Scalar(0, 220, 255));
@@ -46,13 +50,8 @@ cv::Mat render_overlay(const Analysis& a) {
 void write_overlay(const std::filesystem::path& path, const Analysis& a) { write_png_atomic(path, render_overlay(a)); }
 
 cv::Mat render_debug_overlay(const Analysis& a) {
-  cv::Mat bgr;
-  if (a.images.image.channels() == 1) {
-    cv::cvtColor(a.images.image, bgr, cv::COLOR_GRAY2BGR);
-  } else {
-    bgr = a.images.image.clone();
-  }
-  bgr.convertTo(bgr, -1, 0.45, 0);
+  // Darker than the plain overlay: the removed objects' colours must show on it too.
+  cv::Mat bgr = dimmed_bgr(a.images.image, 0.45);
   const int stroke = stroke_for(bgr.size());
   const cv::Point o = a.images.origin;
   const cv::Rect region(o, a.images.mask.size());

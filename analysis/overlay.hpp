@@ -8,6 +8,10 @@
 
 namespace rootdem::analysis {
 
+// The analysed image (grey or BGR) as BGR at `brightness` (0..1) of its own: the background every
+// overlay draws on, dimmed so that the drawing stands out on bright roots and white masks alike.
+cv::Mat dimmed_bgr(const cv::Mat& image, double brightness);
+
 cv::Mat render_overlay(const Analysis& analysis);
 
 // Renders and writes the overlay atomically.
