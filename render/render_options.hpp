@@ -19,7 +19,7 @@ struct RenderOptions {
   // feeds the photo pipeline, which would take a light bar or frame for root.
   bool frame = false;
   bool scale_bar = false;
-  // Draw every disk as a two-triangle quad instead of a point sprite (disk_shaders.hpp). Same
+  // Draw every disk and segment as a two-triangle quad instead of a point sprite (sprite_program.hpp). Same
   // pixels, slower; for tests and benchmarks.
   bool force_quads = false;
 };
