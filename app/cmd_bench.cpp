@@ -12,9 +12,9 @@
 #include <thread>
 
 #include "app/commands.hpp"
-#include "app/machine_info.hpp"
-#include "app/progress_line.hpp"
-#include "app/scene_stability.hpp"
+#include "workflow/machine_info.hpp"
+#include "workflow/progress_line.hpp"
+#include "workflow/scene_stability.hpp"
 #include "common/atomic_file.hpp"
 #include "sim/bed_cache.hpp"
 #include "sim/scene_toml.hpp"
@@ -22,6 +22,8 @@
 #include "sim/world_observables.hpp"
 
 namespace rootdem::cli {
+
+using namespace rootdem::workflow;
 
 namespace {
 

@@ -28,12 +28,14 @@
 #include "analysis/skeleton.hpp"
 #include "analysis/skeleton_metrics.hpp"
 #include "app/commands.hpp"
-#include "app/memory_reuse.hpp"
+#include "workflow/memory_reuse.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/program_paths.hpp"
 
 namespace rootdem::cli {
+
+using namespace rootdem::workflow;
 
 namespace {
 

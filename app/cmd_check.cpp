@@ -4,11 +4,13 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
-#include "app/scene_stability.hpp"
+#include "workflow/scene_stability.hpp"
 #include "common/atomic_file.hpp"
 #include "sim/scene_toml.hpp"
 
 namespace rootdem::cli {
+
+using namespace rootdem::workflow;
 
 namespace {
 

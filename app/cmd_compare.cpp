@@ -5,10 +5,12 @@
 #include <opencv2/core/utils/logger.hpp>
 
 #include "app/commands.hpp"
-#include "app/side_by_side.hpp"
+#include "workflow/side_by_side.hpp"
 #include "common/error.hpp"
 
 namespace rootdem::cli {
+
+using namespace rootdem::workflow;
 
 namespace {
 

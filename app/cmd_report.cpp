@@ -4,11 +4,13 @@
 #include <cstdio>
 
 #include "app/commands.hpp"
-#include "app/report_job.hpp"
+#include "workflow/report_job.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 
 namespace rootdem::cli {
+
+using namespace rootdem::workflow;
 
 void add_report_command(CLI::App& app) {
   auto o = std::make_shared<ReportOptions>();

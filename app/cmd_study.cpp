@@ -2,12 +2,14 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
-#include "app/study_flexibility.hpp"
-#include "app/study_speed_accuracy.hpp"
-#include "app/study_stability.hpp"
+#include "workflow/study_flexibility.hpp"
+#include "workflow/study_speed_accuracy.hpp"
+#include "workflow/study_stability.hpp"
 #include "common/error.hpp"
 
 namespace rootdem::cli {
+
+using namespace rootdem::workflow;
 
 namespace {
 

@@ -3,11 +3,13 @@
 #include <cstdio>
 
 #include "app/commands.hpp"
-#include "app/sweep_guard.hpp"
-#include "app/sweep_runner.hpp"
+#include "workflow/sweep_guard.hpp"
+#include "workflow/sweep_runner.hpp"
 #include "common/error.hpp"
 
 namespace rootdem::cli {
+
+using namespace rootdem::workflow;
 
 namespace {
 

@@ -34,29 +34,22 @@ add_executable(study_tests
   study_blowup_test.cpp
   study_flexibility_fit_test.cpp
   study_pareto_test.cpp
-  ${CMAKE_SOURCE_DIR}/app/blowup_probe.cpp
-  ${CMAKE_SOURCE_DIR}/app/flexibility_fit.cpp
-  ${CMAKE_SOURCE_DIR}/app/pareto.cpp
 )
-target_include_directories(study_tests PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(study_tests PRIVATE rootdem_sim GSL::gsl GTest::gtest_main)
+target_link_libraries(study_tests PRIVATE rootdem_workflow GTest::gtest_main)
 gtest_discover_tests(study_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)
 
 # The report's force-chain data (tip windows of the force view, the cap's chain load).
 add_executable(force_figure_tests
   test_force_figures.cpp
-  ${CMAKE_SOURCE_DIR}/app/force_figure_data.cpp
   ${CMAKE_SOURCE_DIR}/tests/sim/sim_test_support.cpp
 )
-target_include_directories(force_figure_tests PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(force_figure_tests PRIVATE rootdem_render nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(force_figure_tests PRIVATE rootdem_workflow GTest::gtest_main)
 target_compile_definitions(force_figure_tests PRIVATE ROOTDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(force_figure_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app TIMEOUT 300)
 
 # The sweep runner's core-sharing decisions (replayed schedules, no processes).
-add_executable(sweep_cores_tests test_sweep_cores.cpp ${CMAKE_SOURCE_DIR}/app/sweep_runner_cores.cpp)
-target_include_directories(sweep_cores_tests PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(sweep_cores_tests PRIVATE GTest::gtest_main)
+add_executable(sweep_cores_tests test_sweep_cores.cpp)
+target_link_libraries(sweep_cores_tests PRIVATE rootdem_workflow GTest::gtest_main)
 gtest_discover_tests(sweep_cores_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)
 # `rootdem study flexibility --quick` end to end (an ensemble: Release build only, label ensemble).
 add_executable(rootdem_app_ensemble_tests app_test_support.cpp test_study_flexibility.cpp)
@@ -69,16 +62,8 @@ gtest_discover_tests(rootdem_app_ensemble_tests DISCOVERY_TIMEOUT 60
 # The validation report's statistics and check rules against hand-computed values (no simulation).
 add_executable(report_stats_tests
   test_report_stats.cpp
-  ${CMAKE_SOURCE_DIR}/app/ensemble_stats.cpp
-  ${CMAKE_SOURCE_DIR}/app/penetration_trend.cpp
-  ${CMAKE_SOURCE_DIR}/app/report_calibration.cpp
-  ${CMAKE_SOURCE_DIR}/app/report_checks.cpp
-  ${CMAKE_SOURCE_DIR}/app/report_penetrometer.cpp
-  ${CMAKE_SOURCE_DIR}/app/root_checks.cpp
-  ${CMAKE_SOURCE_DIR}/app/root_geometry.cpp
 )
-target_include_directories(report_stats_tests PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(report_stats_tests PRIVATE rootdem_sim rootdem_analysis nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(report_stats_tests PRIVATE rootdem_workflow GTest::gtest_main)
 gtest_discover_tests(report_stats_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)
 
 # Negative and positive controls of the validation report's checks: small ensembles run through
@@ -95,12 +80,6 @@ endif()
 # The photo-pipeline consistency check's negative control: rendered frames, blurred and noisy.
 add_executable(report_pipeline_control_tests
   test_report_pipeline_control.cpp
-  ${CMAKE_SOURCE_DIR}/app/ensemble_stats.cpp
-  ${CMAKE_SOURCE_DIR}/app/report_checks.cpp
-  ${CMAKE_SOURCE_DIR}/app/root_geometry.cpp
-  ${CMAKE_SOURCE_DIR}/app/root_measure.cpp
 )
-target_include_directories(report_pipeline_control_tests PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(report_pipeline_control_tests PRIVATE rootdem_sim rootdem_render rootdem_analysis
-                      nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(report_pipeline_control_tests PRIVATE rootdem_workflow GTest::gtest_main)
 gtest_discover_tests(report_pipeline_control_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app TIMEOUT 120)

@@ -2,11 +2,11 @@
 // runtime guard, one well below it does not, and the bisection brackets the edge.
 #include <gtest/gtest.h>
 
-#include "app/blowup_probe.hpp"
+#include "workflow/blowup_probe.hpp"
 #include "sim/species.hpp"
 #include "sim/stability.hpp"
 
-namespace rootdem::cli {
+namespace rootdem::workflow {
 
 namespace {
 
@@ -58,4 +58,4 @@ TEST(BlowupProbe, BisectionBracketsTheEdge) {
   for (const auto& sample : b.samples) EXPECT_EQ(sample.tripped, sample.dt_s >= b.blowup_dt_s) << sample.dt_s;
 }
 
-}  // namespace rootdem::cli
+}  // namespace rootdem::workflow

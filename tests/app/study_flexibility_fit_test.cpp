@@ -2,9 +2,9 @@
 #include <cmath>
 #include <gtest/gtest.h>
 
-#include "app/flexibility_fit.hpp"
+#include "workflow/flexibility_fit.hpp"
 
-namespace rootdem::cli {
+namespace rootdem::workflow {
 
 TEST(FlexibilityFit, RecoversAnExponentialWithACiThatHoldsIt) {
   // F = 0.10 + 0.07·exp(−η / 30) N over four decades of η, ±1 % scatter alternating in sign, SEs 1 %.
@@ -56,4 +56,4 @@ TEST(FlexibilityFit, TooFewPointsIsNoFit) {
   EXPECT_DOUBLE_EQ(dimensionless_flexibility(1000, 1.2e-3, 1.728e-6), 1.0);
 }
 
-}  // namespace rootdem::cli
+}  // namespace rootdem::workflow

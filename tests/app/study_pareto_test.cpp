@@ -1,9 +1,9 @@
 // The Pareto-front extraction on cases whose front is known by hand.
 #include <gtest/gtest.h>
 
-#include "app/pareto.hpp"
+#include "workflow/pareto.hpp"
 
-namespace rootdem::cli {
+namespace rootdem::workflow {
 
 TEST(ParetoFront, TradeOffCurveIsAllFront) {
   // error = 1 / cost: every point is the best at its cost.
@@ -38,4 +38,4 @@ TEST(ParetoFront, DistanceOfADominatedPoint) {
   EXPECT_DOUBLE_EQ(on.cost_ratio, 1.0);
 }
 
-}  // namespace rootdem::cli
+}  // namespace rootdem::workflow

@@ -1,16 +1,16 @@
-// The report's force-chain data (app/force_figures.hpp) from a short growth on a small bed: one
+// The report's force-chain data (workflow/force_figures.hpp) from a short growth on a small bed: one
 // chain-load row per snapshot, tip windows cropped from the force view with one force scale.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "app/force_figures.hpp"
+#include "workflow/force_figures.hpp"
 #include "sim/scene_toml.hpp"
 #include "sim/simulation.hpp"
 #include "sim/snapshot_io.hpp"
 #include "tests/sim/sim_test_support.hpp"
 
-namespace rootdem::cli {
+namespace rootdem::workflow {
 namespace {
 
 namespace fs = std::filesystem;
@@ -68,4 +68,4 @@ TEST(ForceFigures, ChainLoadPerSnapshotAndTipWindows) {
 }
 
 }  // namespace
-}  // namespace rootdem::cli
+}  // namespace rootdem::workflow

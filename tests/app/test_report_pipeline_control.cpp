@@ -7,10 +7,10 @@
 
 #include <cmath>
 
-#include "app/report_checks.hpp"
-#include "app/root_measure.hpp"
+#include "workflow/report_checks.hpp"
+#include "workflow/root_measure.hpp"
 
-namespace rootdem::cli {
+namespace rootdem::workflow {
 
 namespace {
 
@@ -67,4 +67,4 @@ TEST(ReportChecks, PhotoPipelineCheckFailsOnAnotherRootsMask) {
               mean_ci(same).ci95_half.value_or(0), mean_ci(other).mean, mean_ci(other).ci95_half.value_or(0), photo.size());
 }
 
-}  // namespace rootdem::cli
+}  // namespace rootdem::workflow

@@ -9,15 +9,15 @@
 #include "analysis/box_dimension.hpp"
 #include "analysis/exact_fractals.hpp"
 #include "analysis/koch_curve.hpp"
-#include "app/ensemble_stats.hpp"
-#include "app/penetration_trend.hpp"
-#include "app/report_calibration.hpp"
-#include "app/report_checks.hpp"
-#include "app/report_penetrometer.hpp"
-#include "app/root_checks.hpp"
-#include "app/root_geometry.hpp"
+#include "workflow/ensemble_stats.hpp"
+#include "workflow/penetration_trend.hpp"
+#include "workflow/report_calibration.hpp"
+#include "workflow/report_checks.hpp"
+#include "workflow/report_penetrometer.hpp"
+#include "workflow/root_checks.hpp"
+#include "workflow/root_geometry.hpp"
 
-namespace rootdem::cli {
+namespace rootdem::workflow {
 
 namespace {
 
@@ -349,9 +349,9 @@ TEST(Calibration, QuantitiesAreReadAtTheirTime) {
   EXPECT_FALSE(l.checks().front().passed().has_value());
 }
 
-}  // namespace rootdem::cli
+}  // namespace rootdem::workflow
 
-namespace rootdem::cli {
+namespace rootdem::workflow {
 
 TEST(EnsembleStats, WelchDifferenceByHand) {
   // a = {1, 2, 3}: mean 2, variance 1; b = {0, 0, 1, 1}: mean 0.5, variance 1/3. SE² = 1/3 + 1/12
@@ -366,9 +366,9 @@ TEST(EnsembleStats, WelchDifferenceByHand) {
   EXPECT_FALSE(welch_difference_ci({1, 2}, {3}).has_ci());
 }
 
-}  // namespace rootdem::cli
+}  // namespace rootdem::workflow
 
-namespace rootdem::cli {
+namespace rootdem::workflow {
 
 namespace {
 
@@ -423,9 +423,9 @@ TEST(RootChecks, MeanderCheckSubtractsTheUniformRootsAtTheSameDepth) {
   EXPECT_EQ(l.find("two_layer_bottom_meanders_more")->skip, SkipKind::inconclusive);
 }
 
-}  // namespace rootdem::cli
+}  // namespace rootdem::workflow
 
-namespace rootdem::cli {
+namespace rootdem::workflow {
 
 TEST(CapReactionSlope, OnlyRowsWithTheTipInTheSoilCount) {
   // A flat 0.15 N in the soil, then the root grows out of it (tip above the surface, no reaction):
@@ -451,4 +451,4 @@ TEST(CapReactionSlope, OnlyRowsWithTheTipInTheSoilCount) {
   EXPECT_NEAR(cap_reaction_depth_slope(rows), 0.002, 1e-12);
 }
 
-}  // namespace rootdem::cli
+}  // namespace rootdem::workflow

@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <limits>
 
-#include "app/sweep_runner_cores.hpp"
+#include "workflow/sweep_runner_cores.hpp"
 
-namespace rootdem::cli {
+namespace rootdem::workflow {
 
 namespace {
 
@@ -94,4 +94,4 @@ TEST(SweepCores, LongestFirstPutsBedBuildersFirstAndKeepsPlanOrder) {
   EXPECT_NEAR(last, 2.0 + 4.0 / 1.8, 1e-9);
 }
 
-}  // namespace rootdem::cli
+}  // namespace rootdem::workflow

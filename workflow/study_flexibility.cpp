@@ -1,0 +1,262 @@
+#include "workflow/study_flexibility.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "workflow/ensemble_stats.hpp"
+#include "workflow/scene_stability.hpp"
+#include "workflow/sweep_plan.hpp"
+#include "workflow/sweep_runner.hpp"
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "common/plot_runner.hpp"
+#include "common/program_paths.hpp"
+#include "sim/scene_toml.hpp"
+
+namespace rootdem::workflow {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Overrides = std::vector<std::pair<std::string, std::string>>;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string num(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  std::string s = b;
+  if (s.find_first_of(".eE") == std::string::npos) s += ".0";
+  return s;
+}
+
+// The paper's uniform scene on a strip of its bed (the paper bed would take hours for 35 runs): the
+// same laws, constants, sizes and root model, a 60 mm wide box of 3,000 disks (about 86 mm deep),
+// N0 20 mm under the surface, 0.05 s of growth. The bond shear spring is off, so EI is the only
+// resistance to bending (eq. (3)'s shear spring between non-rotating elements adds a lab-frame
+// orientation stiffness k_s·L² per bond, experiments/coiling).
+struct Scale {
+  int seeds;
+  std::vector<double> ei;
+  Overrides base;
+};
+
+Scale scale_of(bool quick) {
+  if (quick)
+    // Four points: the exponential fit has three parameters and needs one degree of freedom for its CI.
+    return {2,
+            {1e-9, 1e-8, 1e-7, 1e-6},
+            {{"soil.count", "600"}, {"box.width_mm", "20.0"}, {"box.height_mm", "70.0"},
+             {"box.generation_height_mm", "125.0"}, {"consolidation.duration_s", "0.22"}, {"root.n0_x_mm", "10.0"},
+             {"root.n0_y_mm", "42.0"}, {"growth.duration_s", "0.03"}, {"output.times_s", "[0.0, 0.03]"},
+             {"output.checkpoint_every_s", "0.03"}, {"contacts.root_root.ks_N_m", "0.0"}, {"sleeping.enabled", "false"}}};
+  return {5,
+          {1e-10, 1e-9, 1e-8, 3e-8, 1e-7, 3e-7, 1e-6, 3e-6},
+          {{"soil.count", "3000"}, {"box.width_mm", "60.0"}, {"box.height_mm", "100.0"},
+           {"box.generation_height_mm", "200.0"}, {"consolidation.duration_s", "0.5"}, {"root.n0_x_mm", "30.0"},
+           {"root.n0_y_mm", "66.0"}, {"growth.duration_s", "0.05"}, {"output.times_s", "[0.0, 0.05]"},
+           {"output.checkpoint_every_s", "0.05"}, {"contacts.root_root.ks_N_m", "0.0"}, {"sleeping.enabled", "false"}}};
+}
+
+std::vector<SceneOverride> as_overrides(const Overrides& o) {
+  std::vector<SceneOverride> v;
+  for (const auto& [k, x] : o) v.push_back({k, x});
+  return v;
+}
+
+void write_sweep_file(const fs::path& file, const std::string& name, const fs::path& scene, int seeds,
+                      const Overrides& set) {
+  std::ostringstream t;
+  t << "# flexibility study, point \"" << name << "\": the paper's uniform scene on a strip of its bed\n"
+    << "[sweep]\nname = \"" << name << "\"\nscene = \"" << scene.string() << "\"\nseeds = " << seeds << "\n\n[overrides]\n";
+  std::map<std::string, std::string> merged(set.begin(), set.end());
+  for (const auto& [k, v] : merged) t << '"' << k << "\" = " << v << '\n';
+  write_file_atomic(file, t.str());
+}
+
+struct RunResult {
+  bool ok = false;
+  double tip_force_N = kNaN, tortuosity = kNaN, fractal_dimension = kNaN, tip_depth_mm = kNaN, length_mm = kNaN;
+  double max_stiffness_fraction = kNaN, spring_mean_N = kNaN;
+  std::string id, status;
+};
+
+RunResult read_run(const fs::path& dir, const std::string& id) {
+  RunResult r;
+  r.id = id;
+  std::ifstream in(dir / "summary.json");
+  if (!in) return r;
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (...) {
+    return r;
+  }
+  r.status = j.value("status", "");
+  r.ok = r.status == "ok" || r.status == "stalled";
+  auto get = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : kNaN; };
+  r.tip_force_N = get("cap_reaction_mean_N");
+  r.tortuosity = get("tortuosity");
+  r.fractal_dimension = get("fractal_dimension");
+  r.tip_depth_mm = get("tip_depth_mm");
+  r.length_mm = get("root_length_mm");
+  r.spring_mean_N = get("spring_mean_force_N");
+  const double ext = get("spring_extending_time_s"), at_max = get("spring_at_max_stiffness_time_s");
+  r.max_stiffness_fraction = ext > 0 ? at_max / ext : 0.0;
+  return r;
+}
+
+struct Point {
+  double ei = 0, eta = 0, growth_dt_s = 0;
+  std::vector<RunResult> runs;
+};
+
+std::vector<double> column(const Point& p, double RunResult::*field) {
+  std::vector<double> v;
+  for (const auto& r : p.runs)
+    if (r.ok && std::isfinite(r.*field)) v.push_back(r.*field);
+  return v;
+}
+
+nlohmann::json finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+}  // namespace
+
+void run_flexibility_study(const StudyOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  fs::create_directories(o.out / "sweeps");
+  const Scale sc = scale_of(o.quick);
+  const fs::path scene_path = scene_dir() / "paper_uniform.toml";
+  if (!fs::exists(scene_path)) throw InputError(scene_path.string() + ": base scene not found (set ROOTDEM_SCENE_DIR)");
+  const SceneDef base = load_scene(scene_path, as_overrides(sc.base));
+  double mean_d = 0;
+  for (double r : base.soil.radii_m) mean_d += 2 * r / double(base.soil.radii_m.size());
+  const double kn = base.contacts.root_soil.kn_N_m;
+  const auto& rt = base.root;
+  const double max_drive_N = rt.max_virtual_spring_kn_N_m * (rt.spring_natural_length_m - rt.precompressed_length_m);
+
+  std::vector<Point> points;
+  for (const double ei : sc.ei) {
+    Point p;
+    p.ei = ei;
+    p.eta = dimensionless_flexibility(kn, mean_d, ei);
+    Overrides set = sc.base;
+    set.push_back({"root.bending_stiffness_N_m2", num(ei)});
+    // A stiff root's bending zigzag may need a finer growth step: 80 % of the predicted limit.
+    SceneDef s = load_scene(scene_path, as_overrides(set));
+    const StabilityReport st = scene_stability(s);
+    p.growth_dt_s = std::min(s.numerics.growth_step_s(), 0.8 * st.critical_dt_s);
+    if (p.growth_dt_s < s.numerics.growth_step_s()) set.push_back({"numerics.growth_dt_s", num(p.growth_dt_s)});
+    char name[32];
+    std::snprintf(name, sizeof name, "ei_%.0e", ei);
+    const fs::path file = o.out / "sweeps" / (std::string(name) + ".toml");
+    write_sweep_file(file, name, scene_path, sc.seeds, set);
+    const SweepPlan plan = load_sweep(file);
+    SweepOptions so;
+    so.out = o.out / "runs" / name;
+    so.jobs = 1;
+    so.render = false;
+    so.bed_cache_dir = o.bed_cache_dir;
+    so.quiet = true;
+    const SweepOutcome out = run_sweep(plan, so);
+    for (const auto& run : plan.runs) p.runs.push_back(read_run(so.out / "runs" / run.id, run.id));
+    std::fprintf(stderr, "[flexibility] EI %-8.1e eta %-9.3g %zu/%zu runs ok\n", ei, p.eta, out.done + out.skipped, out.total);
+    points.push_back(std::move(p));
+  }
+
+  // Per point: ensemble means with 95 % CIs.
+  nlohmann::json jp = nlohmann::json::array();
+  std::vector<double> eta, force, force_se;
+  std::ostringstream pcsv, rcsv;
+  pcsv << "bending_stiffness_N_m2,flexibility,growth_dt_s,runs_ok,tip_force_N,tip_force_ci95_low,tip_force_ci95_high,"
+          "tortuosity,tortuosity_ci95_low,tortuosity_ci95_high,fractal_dimension,fractal_dimension_ci95_low,"
+          "fractal_dimension_ci95_high,spring_at_max_fraction\n";
+  rcsv << "bending_stiffness_N_m2,flexibility,run,status,tip_force_N,tortuosity,fractal_dimension,tip_depth_mm,"
+          "root_length_mm,spring_mean_force_N,spring_at_max_fraction\n";
+  double worst_max_fraction = 0, highest_force = 0;
+  for (const auto& p : points) {
+    const auto f = column(p, &RunResult::tip_force_N), tq = column(p, &RunResult::tortuosity),
+               d = column(p, &RunResult::fractal_dimension), mx = column(p, &RunResult::max_stiffness_fraction);
+    const MeanCi mf = mean_ci(f), mt = mean_ci(tq), md = mean_ci(d), mm = mean_ci(mx);
+    if (mf.n >= 2 && mf.mean > 0) {
+      eta.push_back(p.eta);
+      force.push_back(mf.mean);
+      force_se.push_back(std::max(mf.sd / std::sqrt(double(mf.n)), 1e-6 * mf.mean));
+    }
+    worst_max_fraction = std::max(worst_max_fraction, mm.n ? mm.mean : 0.0);
+    for (double x : f) highest_force = std::max(highest_force, x);
+    auto ci = [](const MeanCi& m, int side) { return m.ci95_half ? m.mean + side * *m.ci95_half : kNaN; };
+    pcsv << num(p.ei) << ',' << num(p.eta) << ',' << num(p.growth_dt_s) << ',' << mf.n << ',' << num(mf.mean) << ','
+         << num(ci(mf, -1)) << ',' << num(ci(mf, 1)) << ',' << num(mt.mean) << ',' << num(ci(mt, -1)) << ','
+         << num(ci(mt, 1)) << ',' << num(md.mean) << ',' << num(ci(md, -1)) << ',' << num(ci(md, 1)) << ','
+         << num(mm.n ? mm.mean : kNaN) << '\n';
+    for (const auto& r : p.runs)
+      rcsv << num(p.ei) << ',' << num(p.eta) << ',' << r.id << ',' << r.status << ',' << num(r.tip_force_N) << ','
+           << num(r.tortuosity) << ',' << num(r.fractal_dimension) << ',' << num(r.tip_depth_mm) << ','
+           << num(r.length_mm) << ',' << num(r.spring_mean_N) << ',' << num(r.max_stiffness_fraction) << '\n';
+    jp.push_back({{"bending_stiffness_N_m2", p.ei},
+                  {"flexibility", p.eta},
+                  {"growth_dt_s", p.growth_dt_s},
+                  {"tip_force_N", to_json(mf, f)},
+                  {"tortuosity", to_json(mt, tq)},
+                  {"fractal_dimension", to_json(md, d)},
+                  {"spring_at_max_stiffness_fraction", to_json(mm, mx)}});
+  }
+  const ExponentialFit fit = fit_exponential(eta, force, force_se);
+  const PowerLawFit power = fit_power_law(eta, force, force_se);
+  // The drive limits the tip force when the spring spends a tenth of its extension at its maximum
+  // stiffness, or when a run's mean tip force comes within a fifth of the largest push.
+  const bool drive_limits = worst_max_fraction > 0.1 || highest_force > 0.8 * max_drive_N;
+
+  nlohmann::json out;
+  out["study"] = "flexibility";
+  out["quick"] = o.quick;
+  out["seeds_per_point"] = sc.seeds;
+  out["base_scene"] = scene_path.filename().string();
+  nlohmann::json ov = nlohmann::json::object();
+  for (const auto& [k, v] : sc.base) ov[k] = v;
+  out["scene_overrides"] = ov;
+  out["flexibility_definition"] =
+      "eta = k_n d^3 / EI: k_n the root-soil normal spring (Table 1 K_nrs), d the mean grain diameter, EI the root's "
+      "bending stiffness";
+  out["contact_kn_N_m"] = kn;
+  out["mean_grain_diameter_m"] = mean_d;
+  out["tip_force_definition"] = "time mean of the soil's reaction on the cap along the elongation direction (cap_reaction_mean_N)";
+  out["points"] = jp;
+  out["exponential_fit"] = {{"model", "tip_force = F_flexible + (F_stiff - F_flexible) exp(-eta / eta_c), weighted least squares"},
+                            {"ok", fit.ok},
+                            {"F_stiff_N", finite(fit.f_stiff)},
+                            {"F_stiff_ci95_N", {finite(fit.f_stiff_low), finite(fit.f_stiff_high)}},
+                            {"F_flexible_N", finite(fit.f_flexible)},
+                            {"F_flexible_ci95_N", {finite(fit.f_flexible_low), finite(fit.f_flexible_high)}},
+                            {"eta_c", finite(fit.eta_c)},
+                            {"eta_c_ci95", {finite(fit.eta_c_low), finite(fit.eta_c_high)}},
+                            {"EI_c_N_m2", finite(kn * mean_d * mean_d * mean_d / fit.eta_c)},
+                            {"r_squared", finite(fit.r_squared)}};
+  out["power_law_fit"] = {{"model", "tip_force = C eta^b"}, {"ok", power.ok}, {"exponent", finite(power.exponent)},
+                          {"r_squared", finite(power.r_squared)}};
+  out["drive"] = {{"max_push_N", max_drive_N},
+                  {"largest_run_mean_tip_force_N", highest_force},
+                  {"largest_point_mean_fraction_at_max_stiffness", worst_max_fraction},
+                  {"limits_the_force", drive_limits}};
+  write_file_atomic(o.out / "flexibility_points.csv", pcsv.str());
+  write_file_atomic(o.out / "flexibility_runs.csv", rcsv.str());
+  write_file_atomic(o.out / "flexibility.json", out.dump(2) + "\n");
+  run_plot_script("study_flexibility.py", {(o.out / "flexibility.json").string(), (o.out / "flexibility.png").string()});
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out["wall_time_s"] = wall;
+  write_file_atomic(o.out / "flexibility.json", out.dump(2) + "\n");
+  std::printf("flexibility: tip force = %.3g + (%.3g − %.3g) N × exp(−η / %.3g) (95 %% CI of η_c %.3g–%.3g, R² %.2f); "
+              "power law exponent %.2f (R² %.2f); the drive %s the force (max push %.2f N); %.0f s\n",
+              fit.f_flexible, fit.f_stiff, fit.f_flexible, fit.eta_c, fit.eta_c_low, fit.eta_c_high, fit.r_squared,
+              power.exponent, power.r_squared, drive_limits ? "limits" : "does not limit", max_drive_N, wall);
+}
+
+}  // namespace rootdem::workflow

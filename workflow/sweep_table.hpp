@@ -1,0 +1,18 @@
+#pragma once
+// DIR/sweep.csv: one row per run of the plan, in plan order, with its parameters, seed, status and
+// the headline results of its summary.json.
+#include <filesystem>
+#include <string>
+
+#include "workflow/sweep_plan.hpp"
+
+namespace rootdem::workflow {
+
+enum class RunState { Pending, Done, Failed };
+
+// The state of one run directory (summary.json with status ok/stalled = done, failed = failed).
+RunState run_state(const std::filesystem::path& run_dir, std::string* message = nullptr);
+
+void write_sweep_table(const SweepPlan& plan, const std::filesystem::path& out);
+
+}  // namespace rootdem::workflow
