@@ -12,20 +12,11 @@
 #include <vector>
 
 #include "analysis/analyze.hpp"
-#include "analysis/architecture_rsml.hpp"
-#include "analysis/loglog_plot.hpp"
-#include "analysis/measurement_json.hpp"
-#include "analysis/overlay.hpp"
-#include "analysis/summary_csv.hpp"
 #include "app/commands.hpp"
-#include "workflow/memory_reuse.hpp"
-#include "common/atomic_file.hpp"
 #include "common/error.hpp"
-#include "common/program_paths.hpp"
+#include "workflow/analyze_images.hpp"
 
 namespace rootdem::cli {
-
-using namespace rootdem::workflow;
 
 namespace {
 
@@ -153,29 +144,6 @@ an::AnalysisOptions to_options(const AnalyzeArgs& a) {
   return o;
 }
 
-// Pairs every trace with the image of the same stem; a single image and a single trace pair
-// whatever their names.
-std::map<std::string, fs::path> match_traces(const std::vector<fs::path>& images, const std::vector<std::string>& traces) {
-  std::map<std::string, fs::path> by_stem;
-  if (traces.empty()) return by_stem;
-  if (images.size() == 1 && traces.size() == 1) {
-    by_stem[images.front().string()] = traces.front();
-    return by_stem;
-  }
-  for (const std::string& t : traces) {
-    const std::string stem = fs::path(t).stem().string();
-    bool found = false;
-    for (const fs::path& image : images) {
-      if (image.stem().string() == stem) {
-        by_stem[image.string()] = t;
-        found = true;
-      }
-    }
-    if (!found) throw InputError(t + ": matches no image stem, allowed a trace named like its image (<stem>.rsml)");
-  }
-  return by_stem;
-}
-
 std::string one_line(const an::Measurement& m) {
   std::ostringstream out;
   out << m.image.filename().string() << ": ";
@@ -196,60 +164,13 @@ std::string one_line(const an::Measurement& m) {
 
 void run_analyze(const AnalyzeArgs& args) {
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
-  reuse_freed_memory();
-  const an::AnalysisOptions options = to_options(args);
-  std::vector<fs::path> images(args.images.begin(), args.images.end());
-  {
-    std::map<std::string, std::string> stems;
-    for (const fs::path& p : images) {
-      const auto [it, fresh] = stems.emplace(p.stem().string(), p.string());
-      if (!fresh) throw InputError(p.string() + ": same file stem as " + it->second + ", allowed images with distinct stems (outputs are named <stem>.json)");
-    }
-  }
-  const std::map<std::string, fs::path> traces = match_traces(images, args.traces);
-  const fs::path out(args.out);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec || !fs::is_directory(out)) throw EnvironmentError(args.out + ": cannot create the output directory (" + ec.message() + ")");
-
-  std::vector<an::Measurement> measurements;
-  measurements.reserve(images.size());
-  std::vector<an::SummaryRow> rows;
-  std::vector<std::pair<fs::path, fs::path>> plots;
-  int failures = 0;
-  for (const fs::path& image : images) {
-    const auto trace = traces.find(image.string());
-    try {
-      an::Analysis a = an::analyze_image(image, options, trace == traces.end() ? std::nullopt : std::optional<fs::path>(trace->second));
-      const std::string stem = image.stem().string();
-      an::write_measurement_json(out / (stem + ".json"), a.measurement);
-      an::write_overlay(out / (stem + "_overlay.png"), a);
-      if (args.debug) an::write_debug_overlay(out / (stem + "_debug.png"), a);
-      if (args.rsml)
-        an::write_rsml(out / (stem + ".rsml"),
-                       an::architecture_document(a.architecture, an::distance_to_background(a.images.mask), a.images.origin,
-                                                 stem, "rootdem " + rootdem_version()));
-      plots.emplace_back(out / (stem + ".json"), out / (stem + "_loglog.png"));
-      std::cout << one_line(a.measurement) << "\n";
-      for (const std::string& w : a.measurement.warnings) std::cout << "  warning: " << w << "\n";
-      measurements.push_back(std::move(a.measurement));
-      rows.push_back({image.string(), "", nullptr});
-    } catch (const InputError& e) {
-      if (images.size() == 1) throw;
-      std::cerr << "rootdem: error: " << e.what() << "\n";
-      rows.push_back({image.string(), e.what(), nullptr});
-      ++failures;
-    }
-  }
-  // `measurements` was reserved up front, so pointers into it stay valid.
-  std::size_t next = 0;
-  for (an::SummaryRow& row : rows)
-    if (row.error.empty()) row.measurement = &measurements[next++];
-  if (!measurements.empty()) write_file_atomic(out / "summary.csv", an::summary_csv(rows));
-  if (!args.no_plot) an::write_loglog_plots(plots);
-  if (failures > 0)
-    throw InputError(std::to_string(failures) + " of " + std::to_string(images.size()) +
-                     " images could not be analysed (see the messages above)");
+  workflow::ImageCallbacks on;
+  on.measured = [](const an::Measurement& m) {
+    std::cout << one_line(m) << "\n";
+    for (const std::string& w : m.warnings) std::cout << "  warning: " << w << "\n";
+  };
+  on.failed = [](const std::string& error) { std::cerr << "rootdem: error: " << error << "\n"; };
+  workflow::analyze_images(to_options(args), {args.images, args.out, args.traces, args.debug, args.rsml, !args.no_plot}, on);
 }
 
 }  // namespace

@@ -21,11 +21,6 @@ struct CheckArgs {
   std::string json;
 };
 
-const char* integrator_name(Integrator i) { return i == Integrator::Leapfrog ? "leapfrog" : "verlet_predicted"; }
-const char* damping_name(DampingRule d) {
-  return d == DampingRule::Table ? "table" : d == DampingRule::LighterMass ? "lighter_mass" : "pair_critical";
-}
-
 void run_check(const CheckArgs& a) {
   std::vector<SceneOverride> overrides;
   for (const auto& o : a.overrides) overrides.push_back(parse_override(o));

@@ -2,7 +2,10 @@
 # checks and figures' data, the studies. It sits above sim/, render/ and analysis/ and below app/,
 # which keeps only the command line; the tests link it directly.
 add_library(rootdem_workflow STATIC
+  analysis_bench.cpp
+  analyze_images.cpp
   blowup_probe.cpp
+  dem_bench.cpp
   ensemble_stats.cpp
   flexibility_fit.cpp
   force_figure_data.cpp
@@ -12,6 +15,7 @@ add_library(rootdem_workflow STATIC
   pareto.cpp
   penetration_trend.cpp
   penetrometer_simulate.cpp
+  render_bench.cpp
   report_calibration.cpp
   report_checks.cpp
   report_ensemble.cpp
@@ -22,12 +26,15 @@ add_library(rootdem_workflow STATIC
   report_options.cpp
   report_penetrometer.cpp
   report_provenance.cpp
+  rerender_run.cpp
   root_checks.cpp
   root_geometry.cpp
   root_measure.cpp
   run_files.cpp
   run_frames.cpp
+  run_lock.cpp
   run_summary.cpp
+  sample_stats.cpp
   scene_stability.cpp
   side_by_side.cpp
   simulate_run.cpp

@@ -8,6 +8,12 @@
 
 namespace rootdem::workflow {
 
+const char* integrator_name(Integrator i) { return i == Integrator::Leapfrog ? "leapfrog" : "verlet_predicted"; }
+
+const char* damping_name(DampingRule d) {
+  return d == DampingRule::Table ? "table" : d == DampingRule::LighterMass ? "lighter_mass" : "pair_critical";
+}
+
 StabilityReport scene_stability(const SceneDef& scene) {
   return predict_stability(scene, build_species_table(scene));
 }

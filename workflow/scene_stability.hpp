@@ -17,4 +17,8 @@ std::string describe_mode(const ModeLimit& m);
 // (root held fixed) and the growth step over the growth phase's critical step (≤ 1: stable).
 double step_ratio(const SceneDef& scene, const StabilityReport& report);
 
+// The scene file's words for the integrator and the damping rule (`check`, `bench`).
+const char* integrator_name(Integrator i);
+const char* damping_name(DampingRule d);
+
 }  // namespace rootdem::workflow

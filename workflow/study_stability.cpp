@@ -36,11 +36,6 @@ const Variant kVariants[] = {
     {"table_verlet", DampingRule::Table, Integrator::VerletPredicted, false},
 };
 
-const char* integrator_name(Integrator i) { return i == Integrator::Leapfrog ? "leapfrog" : "verlet_predicted"; }
-const char* damping_name(DampingRule d) {
-  return d == DampingRule::Table ? "table" : d == DampingRule::LighterMass ? "lighter_mass" : "pair_critical";
-}
-
 // The study bed: the paper's contact laws, Table 1 constants and three sizes (1.0/0.5/0.3 mm, wall
 // K = 3000 N/m) in a narrow box, dropped from rest so every contact kind is hit hard once and then
 // loaded statically. No root: the soil's contacts set the scene's critical step.
