@@ -7,6 +7,7 @@
 #include <sstream>
 #include <thread>
 
+#include "workflow/run_summary.hpp"
 #include "workflow/sweep_runner.hpp"
 #include "workflow/sweep_table.hpp"
 #include "common/binary_io.hpp"
@@ -60,30 +61,6 @@ Ensemble plan_ensemble(const std::string& name, const fs::path& scene, int seeds
   return e;
 }
 
-std::vector<TimeseriesSample> read_timeseries(const fs::path& csv) {
-  std::vector<TimeseriesSample> rows;
-  std::ifstream in(csv);
-  std::string line;
-  if (!std::getline(in, line)) return rows;
-  std::map<std::string, std::size_t> col;
-  {
-    std::stringstream header(line);
-    std::size_t k = 0;
-    for (std::string name; std::getline(header, name, ',');) col[name] = k++;
-  }
-  for (const char* need : {"t_sim_s", "t_exp_h", "root_length_mm", "tip_depth_mm", "cap_reaction_N"})
-    if (!col.count(need)) throw InputError(csv.string() + ": no column " + need);
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    std::stringstream cells(line);
-    for (std::string c; std::getline(cells, c, ',');) v.push_back(c.empty() ? 0.0 : std::stod(c));
-    if (v.size() < col.size()) continue;
-    rows.push_back({v[col["t_sim_s"]], v[col["t_exp_h"]], v[col["root_length_mm"]], v[col["tip_depth_mm"]],
-                    v[col["cap_reaction_N"]]});
-  }
-  return rows;
-}
-
 void run_ensemble(Ensemble& e, const EnsembleRunOptions& o) {
   for (auto& r : e.runs) r.reused = run_state(r.dir) == RunState::Done;
   SweepOptions so;
@@ -96,14 +73,8 @@ void run_ensemble(Ensemble& e, const EnsembleRunOptions& o) {
   run_sweep(e.plan, so);
   e.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (auto& r : e.runs) {
-    std::ifstream in(r.dir / "summary.json");
-    try {
-      in >> r.summary;
-    } catch (const std::exception&) {
-      r.summary = {{"status", "failed"}, {"message", "no readable summary.json"}};
-    }
-    const std::string status = r.summary.value("status", "");
-    r.ok = status == "ok" || status == "stalled";
+    r.summary = read_summary(r.dir).value_or(nlohmann::json{{"status", "failed"}, {"message", "no readable summary.json"}});
+    r.ok = is_finished(r.summary.value("status", ""));
     // A penetrometer run has penetration.csv instead (read by report_penetrometer).
     if (r.ok && fs::exists(r.dir / "timeseries.csv")) r.timeseries = read_timeseries(r.dir / "timeseries.csv");
   }

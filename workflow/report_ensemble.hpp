@@ -8,13 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "workflow/run_files.hpp"
 #include "workflow/sweep_plan.hpp"
 
 namespace rootdem::workflow {
-
-struct TimeseriesSample {
-  double t_sim_s = 0, t_exp_h = 0, root_length_mm = 0, tip_depth_mm = 0, cap_reaction_N = 0;
-};
 
 struct EnsembleRun {
   std::string id;
@@ -47,7 +44,5 @@ struct EnsembleRunOptions {
 
 // Runs what is not finished, then reads every run's summary.json and timeseries.csv.
 void run_ensemble(Ensemble& e, const EnsembleRunOptions& o);
-
-std::vector<TimeseriesSample> read_timeseries(const std::filesystem::path& csv);
 
 }  // namespace rootdem::workflow

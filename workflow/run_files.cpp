@@ -1,5 +1,7 @@
 #include "workflow/run_files.hpp"
 
+#include <fstream>
+#include <map>
 #include <sstream>
 
 #include "analysis/rsml_writer.hpp"
@@ -51,6 +53,30 @@ void write_root_rsml(const fs::path& path, const Snapshot& snap, const std::stri
   }
   doc.plants.push_back({scene_name, {root}});
   analysis::write_rsml(path, doc);
+}
+
+std::vector<TimeseriesSample> read_timeseries(const fs::path& csv) {
+  std::vector<TimeseriesSample> rows;
+  std::ifstream in(csv);
+  std::string line;
+  if (!std::getline(in, line)) return rows;
+  std::map<std::string, std::size_t> col;
+  {
+    std::stringstream header(line);
+    std::size_t k = 0;
+    for (std::string name; std::getline(header, name, ',');) col[name] = k++;
+  }
+  for (const char* need : {"t_sim_s", "t_exp_h", "root_length_mm", "tip_depth_mm", "cap_reaction_N"})
+    if (!col.count(need)) throw InputError(csv.string() + ": no column " + need);
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) v.push_back(c.empty() ? 0.0 : std::stod(c));
+    if (v.size() < col.size()) continue;
+    rows.push_back({v[col["t_sim_s"]], v[col["t_exp_h"]], v[col["root_length_mm"]], v[col["tip_depth_mm"]],
+                    v[col["cap_reaction_N"]]});
+  }
+  return rows;
 }
 
 }  // namespace rootdem::workflow

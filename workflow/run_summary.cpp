@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <omp.h>
 
@@ -11,6 +12,22 @@
 #include "common/program_paths.hpp"
 
 namespace rootdem::workflow {
+
+RunStatus finished_status(const Simulation& sim) { return {sim.root().stalled() ? "stalled" : "ok", ""}; }
+
+bool is_finished(const std::string& status) { return status == "ok" || status == "stalled"; }
+
+std::optional<nlohmann::json> read_summary(const std::filesystem::path& run_dir) {
+  std::ifstream in(run_dir / "summary.json");
+  if (!in) return std::nullopt;
+  try {
+    nlohmann::json j;
+    in >> j;
+    return j;
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
+}
 
 namespace {
 

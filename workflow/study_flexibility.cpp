@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "workflow/ensemble_stats.hpp"
+#include "workflow/run_summary.hpp"
 #include "workflow/scene_stability.hpp"
 #include "workflow/sweep_plan.hpp"
 #include "workflow/sweep_runner.hpp"
@@ -71,16 +72,6 @@ std::vector<SceneOverride> as_overrides(const Overrides& o) {
   return v;
 }
 
-void write_sweep_file(const fs::path& file, const std::string& name, const fs::path& scene, int seeds,
-                      const Overrides& set) {
-  std::ostringstream t;
-  t << "# flexibility study, point \"" << name << "\": the paper's uniform scene on a strip of its bed\n"
-    << "[sweep]\nname = \"" << name << "\"\nscene = \"" << scene.string() << "\"\nseeds = " << seeds << "\n\n[overrides]\n";
-  std::map<std::string, std::string> merged(set.begin(), set.end());
-  for (const auto& [k, v] : merged) t << '"' << k << "\" = " << v << '\n';
-  write_file_atomic(file, t.str());
-}
-
 struct RunResult {
   bool ok = false;
   double tip_force_N = kNaN, tortuosity = kNaN, fractal_dimension = kNaN, tip_depth_mm = kNaN, length_mm = kNaN;
@@ -91,16 +82,11 @@ struct RunResult {
 RunResult read_run(const fs::path& dir, const std::string& id) {
   RunResult r;
   r.id = id;
-  std::ifstream in(dir / "summary.json");
-  if (!in) return r;
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (...) {
-    return r;
-  }
+  const auto summary = read_summary(dir);
+  if (!summary) return r;
+  const nlohmann::json& j = *summary;
   r.status = j.value("status", "");
-  r.ok = r.status == "ok" || r.status == "stalled";
+  r.ok = is_finished(r.status);
   auto get = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : kNaN; };
   r.tip_force_N = get("cap_reaction_mean_N");
   r.tortuosity = get("tortuosity");
@@ -157,7 +143,8 @@ void run_flexibility_study(const StudyOptions& o) {
     char name[32];
     std::snprintf(name, sizeof name, "ei_%.0e", ei);
     const fs::path file = o.out / "sweeps" / (std::string(name) + ".toml");
-    write_sweep_file(file, name, scene_path, sc.seeds, set);
+    write_sweep_file(file, {std::string("flexibility study, point \"") + name + "\": the paper's uniform scene on a strip of its bed",
+                            name, scene_path, sc.seeds, std::map<std::string, std::string>(set.begin(), set.end())});
     const SweepPlan plan = load_sweep(file);
     SweepOptions so;
     so.out = o.out / "runs" / name;

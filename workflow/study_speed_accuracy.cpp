@@ -15,6 +15,10 @@
 #include "analysis/analyze.hpp"
 #include "workflow/ensemble_stats.hpp"
 #include "workflow/pareto.hpp"
+#include "workflow/root_measure.hpp"
+#include "workflow/run_files.hpp"
+#include "workflow/run_summary.hpp"
+#include "workflow/sample_stats.hpp"
 #include "workflow/scene_stability.hpp"
 #include "workflow/sweep_plan.hpp"
 #include "workflow/sweep_runner.hpp"
@@ -126,18 +130,14 @@ struct RunResult {
   fs::path dir;
 };
 
+// Mean cap reaction over the growth phase's samples (t > 0) of the run's timeseries.csv.
 double mean_cap_reaction(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
+  if (!fs::exists(csv)) return NAN;
   double sum = 0;
   int n = 0;
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    if (f.size() < 6 || std::stod(f[0]) <= 0) continue;
-    sum += std::stod(f[5]);
+  for (const TimeseriesSample& row : read_timeseries(csv)) {
+    if (row.t_sim_s <= 0) continue;
+    sum += row.cap_reaction_N;
     ++n;
   }
   return n ? sum / n : NAN;
@@ -146,16 +146,10 @@ double mean_cap_reaction(const fs::path& csv) {
 RunResult read_run(const fs::path& dir) {
   RunResult r;
   r.dir = dir;
-  std::ifstream in(dir / "summary.json");
-  if (!in) return r;
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (...) {
-    return r;
-  }
-  const std::string st = j.value("status", "");
-  r.ok = st == "ok" || st == "stalled";
+  const auto summary = read_summary(dir);
+  if (!summary) return r;
+  const nlohmann::json& j = *summary;
+  r.ok = is_finished(j.value("status", ""));
   auto get = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : NAN; };
   r.tip_depth_mm = get("tip_depth_mm");
   r.root_length_mm = get("root_length_mm");
@@ -182,13 +176,6 @@ Stats stats(const std::vector<double>& v) {
   if (finite.empty()) return {};
   const MeanCi m = mean_ci(finite);
   return {m.mean, m.sd / std::sqrt(double(m.n)), static_cast<int>(m.n)};
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 // |Δ mean| of one quantity in units of the reference's standard error (floored at 1 % of the
@@ -219,18 +206,6 @@ std::vector<double> column(const std::vector<RunResult>& runs, int q) {
 }
 
 fs::path base_scene_path() { return scene_dir() / "paper_uniform.toml"; }
-
-void write_sweep_file(const fs::path& file, const std::string& name, const fs::path& scene, int seeds,
-                      const Overrides& base, const Overrides& set) {
-  std::ostringstream t;
-  t << "# speed-accuracy study, configuration \"" << name << "\": the paper's uniform scene at reduced size\n"
-    << "[sweep]\nname = \"" << name << "\"\nscene = \"" << scene.string() << "\"\nseeds = " << seeds << "\n\n[overrides]\n";
-  std::map<std::string, std::string> merged;
-  for (const auto& [k, v] : base) merged[k] = v;
-  for (const auto& [k, v] : set) merged[k] = v;
-  for (const auto& [k, v] : merged) t << '"' << k << "\" = " << v << '\n';
-  write_file_atomic(file, t.str());
-}
 
 struct Point {
   std::string group, name, knob, value;
@@ -270,22 +245,10 @@ std::vector<AnalysisConfig> analysis_configs(bool quick) {
   return c;
 }
 
-Snapshot last_snapshot(const fs::path& run_dir) {
-  Snapshot best;
-  bool have = false;
-  for (const auto& e : fs::directory_iterator(run_dir / "snapshots")) {
-    if (e.path().extension() != ".snap") continue;
-    Snapshot s = load_snapshot(e.path());
-    if (!have || s.t_sim_s > best.t_sim_s) best = std::move(s), have = true;
-  }
-  if (!have) throw InputError(run_dir.string() + ": no snapshots");
-  return best;
-}
-
 std::vector<Point> analysis_points(const std::vector<RunResult>& ref_runs, bool quick, nlohmann::json& detail) {
   std::vector<Snapshot> roots;
   for (const auto& r : ref_runs)
-    if (r.ok) roots.push_back(last_snapshot(r.dir));
+    if (r.ok) roots.push_back(final_snapshot(r.dir));
   const auto configs = analysis_configs(quick);
   const int repeats = quick ? 1 : 3;  // timing repeats
   std::vector<std::vector<double>> d(configs.size()), len(configs.size());
@@ -368,7 +331,11 @@ void run_speed_accuracy_study(const StudyOptions& o) {
   for (auto& c : configs) {
     keep_stable(c, scene, sc.base);
     const fs::path file = o.out / "sweeps" / (c.name + ".toml");
-    write_sweep_file(file, c.name, scene, sc.seeds, sc.base, c.set);
+    std::map<std::string, std::string> overrides;
+    for (const auto& [key, value] : sc.base) overrides[key] = value;
+    for (const auto& [key, value] : c.set) overrides[key] = value;  // the configuration's own win
+    write_sweep_file(file, {"speed-accuracy study, configuration \"" + c.name + "\": the paper's uniform scene at reduced size",
+                            c.name, scene, sc.seeds, overrides});
     const SweepPlan plan = load_sweep(file);
     SweepOptions so;
     so.out = o.out / "runs" / c.name;

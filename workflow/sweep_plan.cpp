@@ -6,6 +6,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "common/atomic_file.hpp"
 #include "common/binary_io.hpp"
 #include "common/error.hpp"
 
@@ -85,6 +86,17 @@ std::string run_id(std::uint64_t seed, const std::vector<SceneOverride>& params)
   std::snprintf(id, sizeof id, "s%llu-%08llx", static_cast<unsigned long long>(seed),
                 static_cast<unsigned long long>(fnv1a64(text.data(), text.size()) & 0xffffffffull));
   return id;
+}
+
+// The node of one TOML literal ("0.5", "[0.0, 0.03]", "\"text\"") added to `table` under `key`.
+void insert_literal(toml::table& table, const std::string& key, const std::string& literal) {
+  toml::table parsed;
+  try {
+    parsed = toml::parse("value = " + literal);
+  } catch (const toml::parse_error& e) {
+    throw InputError("override " + key + " = " + literal + ": not a TOML value (" + std::string(e.description()) + ")");
+  }
+  parsed["value"].node()->visit([&](const auto& node) { table.insert_or_assign(key, node); });
 }
 
 }  // namespace
@@ -171,6 +183,16 @@ SweepPlan load_sweep(const fs::path& path) {
     }
   }
   return plan;
+}
+
+void write_sweep_file(const fs::path& path, const SweepFile& sweep) {
+  toml::table overrides;
+  for (const auto& [key, literal] : sweep.overrides) insert_literal(overrides, key, literal);
+  const toml::table doc{{"sweep", toml::table{{"name", sweep.name}, {"scene", sweep.scene.string()}, {"seeds", sweep.seeds}}},
+                        {"overrides", std::move(overrides)}};
+  std::ostringstream text;
+  text << "# " << sweep.comment << "\n" << doc << "\n";
+  write_file_atomic(path, text.str());
 }
 
 }  // namespace rootdem::workflow

@@ -12,6 +12,7 @@
 //   [overrides]
 //   "growth.duration_s" = 0.05
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -39,5 +40,19 @@ struct SweepPlan {
 // Reads and expands a sweep file; refuses unknown keys (in the sweep file and, by loading each
 // run's scene once, in the parameters) before anything runs.
 SweepPlan load_sweep(const std::filesystem::path& path);
+
+// A sweep file of seeds 1..seeds of one scene with fixed overrides (TOML literals by dotted key),
+// as the studies write them; `comment` becomes the file's first line.
+struct SweepFile {
+  std::string comment;
+  std::string name;
+  std::filesystem::path scene;
+  int seeds = 1;
+  std::map<std::string, std::string> overrides;
+};
+
+// Writes `sweep` to `path` through toml++ (atomically). Throws InputError for an override value
+// that is not a TOML literal.
+void write_sweep_file(const std::filesystem::path& path, const SweepFile& sweep);
 
 }  // namespace rootdem::workflow
