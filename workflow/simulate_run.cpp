@@ -9,6 +9,7 @@
 #include "workflow/progress_line.hpp"
 #include "workflow/run_files.hpp"
 #include "workflow/run_frames.hpp"
+#include "workflow/run_lock.hpp"
 #include "workflow/run_summary.hpp"
 #include "workflow/scene_stability.hpp"
 #include "workflow/simulate_run.hpp"
@@ -99,8 +100,7 @@ void run_simulate(const SimulateArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   Simulation sim(scene);
   // One writer per run directory: a second `simulate` on it is refused (exit status 3).
-  const DirectoryLock lock(out, ".rootdem-run.lock", DirectoryLock::Mode::Exclusive, "simulate",
-                           "wait for it to finish or choose another --out");
+  const DirectoryLock lock = lock_run_directory(out);
   remove_stale_temps(out, true);  // what a killed run left half-written
   if (a.resume && fs::exists(checkpoint)) {
     sim.load_checkpoint(checkpoint);
@@ -137,9 +137,12 @@ void run_simulate(const SimulateArgs& a) {
     write_root_csv(out / "root.csv", final_state);
     write_root_rsml(out / "root.rsml", final_state, scene.name);
   }
-  status.status = sim.root().stalled() ? "stalled" : "ok";
+  status = finished_status(sim);
   write_summary(out, sim, stability, frames, status, std::chrono::steady_clock::now() - t0);
   fs::remove(checkpoint);
+  // A process killed before this run resumed may have died only after the sweep at its start
+  // (its temporaries were then kept as a live writer's); by now it is gone.
+  remove_stale_temps(out, true);
 }
 
 }  // namespace rootdem::workflow

@@ -16,12 +16,13 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "workflow/simulate_run.hpp"
-#include "workflow/sweep_runner_cores.hpp"
 #include "common/atomic_file.hpp"
-#include "workflow/sweep_table.hpp"
 #include "common/error.hpp"
 #include "sim/bed_cache.hpp"
+#include "workflow/run_lock.hpp"
+#include "workflow/simulate_run.hpp"
+#include "workflow/sweep_runner_cores.hpp"
+#include "workflow/sweep_table.hpp"
 
 #ifdef ROOTDEM_HAVE_MPI
 #include <mpi.h>
@@ -37,9 +38,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// How long a run directory held by another process is waited for before its run is started anyway
+// (and refused, exit status 3, when the holder is a live `rootdem simulate`).
+constexpr std::chrono::seconds kDyingRunWait{30};
+
 struct Job {
   const SweepRun* run;
-  std::string bed;  // bed key: runs sharing a bed wait for the first to build it
+  fs::path bed_file;  // its consolidated bed in the cache: runs sharing a bed wait for the first to build it
 };
 
 fs::path self_exe() {
@@ -132,9 +137,11 @@ SweepOutcome run_local(const SweepPlan& plan, const SweepOptions& o, const std::
     if (state == RunState::Done || (state == RunState::Failed && !o.retry_failed)) {
       ++out.skipped;
       (state == RunState::Done ? out.done : out.failed) += 1;
+      // A finished run may hold a temporary of a process killed while it was dying (see run_lock.hpp).
+      if (state == RunState::Done) remove_stale_temps(o.out / "runs" / job.run->id, true);
     } else {
       todo.push_back(job);
-      needs_bed.push_back(!fs::exists(cache / ("bed-" + job.bed + ".rdbed")));
+      needs_bed.push_back(!fs::exists(job.bed_file));
     }
   }
   std::vector<Job> queue;
@@ -151,7 +158,7 @@ SweepOutcome run_local(const SweepPlan& plan, const SweepOptions& o, const std::
     int threads;
   };
   std::vector<Running> running;    // in start order
-  std::set<std::string> building;  // bed keys whose first run is under way
+  std::set<fs::path> building;  // beds whose first run is under way
   auto threads_file = [](const fs::path& dir) { return dir / "threads"; };
   auto reshare = [&] {
     if (!adaptive) return;
@@ -167,18 +174,20 @@ SweepOutcome run_local(const SweepPlan& plan, const SweepOptions& o, const std::
   while (!queue.empty() || !running.empty()) {
     // Start what may start: a run whose bed is being built by another waits for it.
     for (auto it = queue.begin(); it != queue.end() && static_cast<int>(running.size()) < jobs;) {
-      const bool bed_ready = fs::exists(cache / ("bed-" + it->bed + ".rdbed"));
-      if (!bed_ready && building.count(it->bed)) {
+      const bool bed_ready = fs::exists(it->bed_file);
+      if (!bed_ready && building.count(it->bed_file)) {
         ++it;
         continue;
       }
       const fs::path dir = o.out / "runs" / it->run->id;
       fs::create_directories(dir);
+      // A dying run of a killed sweep may still hold the directory; the run started now would fail.
+      wait_for_run_directory(dir, kDyingRunWait);
       const int threads = adaptive ? share_cores(cores, running.size() + 1).back() : o.threads_per_job;
       if (adaptive) write_file_atomic(threads_file(dir), std::to_string(threads) + "\n");
       const pid_t pid = spawn_run(simulate_argv(plan, *it->run, o, dir, cache, adaptive ? threads_file(dir) : fs::path{}),
                                   dir / "log.txt", threads);
-      if (!bed_ready) building.insert(it->bed);
+      if (!bed_ready) building.insert(it->bed_file);
       running.push_back({pid, *it, dir, threads});
       it = queue.erase(it);
     }
@@ -189,11 +198,12 @@ SweepOutcome run_local(const SweepPlan& plan, const SweepOptions& o, const std::
     const pid_t pid = ::waitpid(-1, &status, 0);
     auto it = std::find_if(running.begin(), running.end(), [&](const Running& r) { return r.pid == pid; });
     if (it == running.end()) continue;
-    building.erase(it->job.bed);
+    building.erase(it->job.bed_file);
     const fs::path dir = it->dir;
     fs::remove(threads_file(dir));
     if (run_state(dir) == RunState::Pending) record_failure(dir, status);
     const auto state = run_state(dir);
+    if (state == RunState::Done) remove_stale_temps(dir, true);
     if (state == RunState::Done) ++out.done;
     else ++out.failed;  // includes a run that died without a summary (its log.txt says why)
     ++finished_here;
@@ -245,7 +255,7 @@ SweepOutcome run_sweep(const SweepPlan& plan, const SweepOptions& o) {
     if (static_cast<int>(k % static_cast<std::size_t>(o.shard_count)) != o.shard_index) continue;
     const std::size_t local = k / static_cast<std::size_t>(o.shard_count);
     if (static_cast<int>(local % static_cast<std::size_t>(size)) != rank) continue;
-    mine.push_back({&plan.runs[k], bed_key(load_scene(plan.scene, plan.assignments(plan.runs[k])))});
+    mine.push_back({&plan.runs[k], bed_path(cache, load_scene(plan.scene, plan.assignments(plan.runs[k])))});
   }
   SweepOutcome out;
   if (!mpi) {
