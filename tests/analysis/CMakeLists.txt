@@ -15,10 +15,9 @@ add_executable(rootdem_analysis_tests
   skeleton_test.cpp
   synthetic_photo.cpp
   synthetic_scene.cpp
-  temp_dir.cpp
   trace_agreement_test.cpp
 )
-target_link_libraries(rootdem_analysis_tests PRIVATE rootdem_analysis GTest::gtest_main)
+target_link_libraries(rootdem_analysis_tests PRIVATE rootdem_analysis rootdem_test_support GTest::gtest_main)
 target_compile_definitions(rootdem_analysis_tests PRIVATE
   ROOTDEM_DEFAULT_PHOTOS_DIR="${CMAKE_SOURCE_DIR}/../shared/data/photos")
 gtest_discover_tests(rootdem_analysis_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS analysis)

@@ -12,12 +12,12 @@
 #include "common/error.hpp"
 #include "analysis/exact_fractals.hpp"
 #include "tests/analysis/synthetic_photo.hpp"
-#include "tests/analysis/temp_dir.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace rootdem::analysis {
 namespace {
 
-using testing::TempDir;
+using test::TempDir;
 
 AnalysisOptions mask_input(bool skeletonize = false) {
   AnalysisOptions o;
@@ -176,7 +176,7 @@ TEST(Analyze, TraceComparisonOnASyntheticPhoto) {
     rsml += "</polyline></geometry></root>";
   }
   rsml += "</plant></scene></rsml>";
-  testing::write_bytes(dir / "plant.rsml", rsml);
+  test::write_bytes(dir / "plant.rsml", rsml);
   const Analysis a = analyze_image(dir / "plant.png", {}, dir / "plant.rsml");
   ASSERT_TRUE(a.measurement.trace);
   const TraceComparison& t = *a.measurement.trace;
@@ -192,7 +192,7 @@ TEST(Analyze, TraceComparisonOnASyntheticPhoto) {
   const cv::Mat overlay = cv::imread((dir / "plant_overlay.png").string());
   EXPECT_EQ(overlay.size(), s.photo.size());
   write_measurement_json(dir / "plant.json", a.measurement);
-  EXPECT_EQ(nlohmann::json::parse(testing::read_bytes(dir / "plant.json"))["status"], a.measurement.status);
+  EXPECT_EQ(nlohmann::json::parse(test::read_bytes(dir / "plant.json"))["status"], a.measurement.status);
 }
 
 TEST(SummaryCsv, OneRowPerImageAndErrorsInline) {

@@ -8,14 +8,14 @@
 
 #include "analysis/image_io.hpp"
 #include "common/error.hpp"
-#include "tests/analysis/temp_dir.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace rootdem::analysis {
 namespace {
 
-using testing::TempDir;
-using testing::read_bytes;
-using testing::write_bytes;
+using test::TempDir;
+using test::read_bytes;
+using test::write_bytes;
 
 std::string encode(const std::string& ext, const cv::Mat& img, const std::vector<int>& params = {}) {
   std::vector<unsigned char> buf;

@@ -6,13 +6,13 @@
 #include "analysis/rsml_trace.hpp"
 #include "analysis/rsml_writer.hpp"
 #include "common/error.hpp"
-#include "tests/analysis/temp_dir.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace rootdem::analysis {
 namespace {
 
-using testing::TempDir;
-using testing::write_bytes;
+using test::TempDir;
+using test::write_bytes;
 
 const char* kTrace = R"(<?xml version="1.0" encoding="UTF-8"?>
 <rsml>
@@ -88,7 +88,7 @@ TEST(Rsml, RefusesWhatItCannotMeasure) {
 namespace rootdem::analysis {
 namespace {
 
-using testing::TempDir;
+using test::TempDir;
 
 TEST(RsmlWriter, NestedRootsReadBack) {
   RsmlDocument doc;
@@ -123,7 +123,7 @@ TEST(RsmlReader, RefusesAbsurdNesting) {
   xml += "</plant></scene></rsml>";
   TempDir dir("rsml_nesting");
   const auto path = dir.path() / "deep.rsml";
-  testing::write_bytes(path, xml);
+  test::write_bytes(path, xml);
   EXPECT_THROW(read_rsml(path), InputError);
 }
 

@@ -14,6 +14,8 @@
 #include <unistd.h>
 #include <vector>
 
+#include "tests/support/rootdem_command.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -23,27 +25,6 @@ struct Outcome {
   std::string out;
   std::string err;
 };
-
-// Single-quoted for /bin/sh: a quote inside becomes '\''.
-std::string quote(const std::string& s) {
-  std::string q(1, '\'');
-  for (char c : s) {
-    if (c == '\'') {
-      q.append("'\\''");
-    } else {
-      q.push_back(c);
-    }
-  }
-  q.push_back('\'');
-  return q;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 int lines_in(const std::string& s) {
   int n = 0;
@@ -62,18 +43,8 @@ class AnalyzeCommand : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   Outcome rootdem(const std::vector<std::string>& args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    std::ostringstream command;
-    command << quote(ROOTDEM_EXE);
-    for (const std::string& a : args) command << ' ' << quote(a);
-    command << " >" << quote(out.string()) << " 2>" << quote(err.string());
-    const std::string cmd = command.str();
-    const int raw = std::system(cmd.c_str());
-    Outcome r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
+    const rootdem::test::SeparateOutputs r = rootdem::test::run_rootdem_separately(args);
+    return {r.exit_code, r.out, r.err};
   }
 
   std::string line_mask(const std::string& name) {
@@ -115,7 +86,7 @@ TEST_F(AnalyzeCommand, MaskInputWritesJsonOverlayAndSummary) {
   const Outcome r = rootdem({"analyze", mask, "--input", "mask", "--out", (dir_ / "out").string(), "--no-plot"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("line.png: D = 1.0000"), std::string::npos) << r.out;
-  const nlohmann::json j = nlohmann::json::parse(slurp(dir_ / "out" / "line.json"));
+  const nlohmann::json j = nlohmann::json::parse(rootdem::test::read_bytes(dir_ / "out" / "line.json"));
   EXPECT_NEAR(j["fractal_dimension"].get<double>(), 1.0, 1e-9);
   EXPECT_EQ(j["fractal_dimension_ci95"].size(), 2u);
   EXPECT_EQ(j["box_sizes_px"].size(), j["box_counts"].size());
@@ -123,14 +94,14 @@ TEST_F(AnalyzeCommand, MaskInputWritesJsonOverlayAndSummary) {
   EXPECT_EQ(j["status"], "ok");
   EXPECT_TRUE(fs::exists(dir_ / "out" / "line_overlay.png"));
   EXPECT_FALSE(fs::exists(dir_ / "out" / "line_loglog.png"));
-  EXPECT_EQ(lines_in(slurp(dir_ / "out" / "summary.csv")), 2);
+  EXPECT_EQ(lines_in(rootdem::test::read_bytes(dir_ / "out" / "summary.csv")), 2);
 }
 
 TEST_F(AnalyzeCommand, PhotoWithScaleAndLogLogPlot) {
   const std::string photo = root_photo("seedling.jpg");
   const Outcome r = rootdem({"analyze", photo, "--out", (dir_ / "out").string(), "--px-per-mm", "12.5"});
   ASSERT_EQ(r.status, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(slurp(dir_ / "out" / "seedling.json"));
+  const nlohmann::json j = nlohmann::json::parse(rootdem::test::read_bytes(dir_ / "out" / "seedling.json"));
   EXPECT_EQ(j["px_per_mm_source"], "option");
   EXPECT_NEAR(j["length_mm"].get<double>(), j["length_px"].get<double>() / 12.5, 1e-9);
   EXPECT_EQ(j["segmentation"]["polarity"], "light");
@@ -188,7 +159,7 @@ TEST_F(AnalyzeCommand, BatchReportsEachFailureAndKeepsTheRest) {
   EXPECT_EQ(lines_in(r.err), 2) << r.err;  // the bad file, then the count
   EXPECT_NE(r.err.find("1 of 2 images could not be analysed"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(dir_ / "out" / "good.json"));
-  const std::string csv = slurp(dir_ / "out" / "summary.csv");
+  const std::string csv = rootdem::test::read_bytes(dir_ / "out" / "summary.csv");
   EXPECT_EQ(lines_in(csv), 3);
   EXPECT_NE(csv.find("error: "), std::string::npos);
 }
@@ -198,7 +169,7 @@ TEST_F(AnalyzeCommand, EmptyMaskGivesAStatusNotACrash) {
   cv::imwrite(p.string(), cv::Mat::zeros(64, 64, CV_8UC1));
   const Outcome r = rootdem({"analyze", p.string(), "--input", "mask", "--out", (dir_ / "out").string(), "--no-plot"});
   ASSERT_EQ(r.status, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(slurp(dir_ / "out" / "empty.json"));
+  const nlohmann::json j = nlohmann::json::parse(rootdem::test::read_bytes(dir_ / "out" / "empty.json"));
   EXPECT_TRUE(j["fractal_dimension"].is_null());
   EXPECT_NE(j["status"].get<std::string>().find("unreliable"), std::string::npos);
 }

@@ -10,7 +10,7 @@
 #include <unistd.h>
 
 #include "common/dir_lock.hpp"
-#include "tests/app/app_test_support.hpp"
+#include "tests/support/rootdem_command.hpp"
 
 namespace rootdem {
 
@@ -80,13 +80,13 @@ TEST(ExitStatus, BadInput2) {
 // A run that blows up is a failed run (1), not bad input (2) nor the machine (3): its summary
 // says so.
 TEST(ExitStatus, FailedRun1) {
-  const fs::path dir = test::fresh_dir("exit1");
+  const fs::path dir = test::temp_dir("exit1");
   auto args = small_run(dir / "run", dir / "beds");
   args.insert(args.end(), {"--allow-unstable", "--set", "numerics.dt_s=5e-4"});
   const auto r = run_rootdem(args);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_EQ(last_line(r.output).rfind("rootdem: failed: ", 0), 0u) << r.output;
-  const auto summary = nlohmann::json::parse(test::read_file(dir / "run" / "summary.json"));
+  const auto summary = nlohmann::json::parse(test::read_bytes(dir / "run" / "summary.json"));
   EXPECT_EQ(summary["status"], "failed");
   fs::remove_all(dir);
 }
@@ -94,13 +94,13 @@ TEST(ExitStatus, FailedRun1) {
 // A sweep whose runs fail exits 1 whatever their number, and counts them in its output and in
 // sweep.json (the status once held the count, which collided with 2 and 3).
 TEST(ExitStatus, SweepWithFailedRuns1CountsThemInItsJson) {
-  const fs::path dir = test::fresh_dir("exit1sweep");
+  const fs::path dir = test::temp_dir("exit1sweep");
   const std::string file = sweep_file(dir, 3, "\"numerics.allow_unstable\" = true\n\"numerics.dt_s\" = 5e-4\n");
   const auto r = run_rootdem({"sweep", file, "--out", (dir / "out").string(), "--bed-cache", (dir / "beds").string(), "-q",
                               "--no-render", "--threads-per-run", "1", "--jobs", "2"});
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("3 runs, 0 done, 3 failed"), std::string::npos) << r.output;
-  const auto j = nlohmann::json::parse(test::read_file(dir / "out" / "sweep.json"));
+  const auto j = nlohmann::json::parse(test::read_bytes(dir / "out" / "sweep.json"));
   EXPECT_EQ(j["runs"], 3);
   EXPECT_EQ(j["failed"], 3);
   EXPECT_EQ(j["done"], 0);
@@ -111,7 +111,7 @@ TEST(ExitStatus, SweepWithFailedRuns1CountsThemInItsJson) {
 
 // Each injected fault: exit 3, the path named, nothing half-written left.
 TEST(ExitStatus, Environment3FullDiskReadOnlyAndDeviceErrorNameThePath) {
-  const fs::path dir = test::fresh_dir("exit3");
+  const fs::path dir = test::temp_dir("exit3");
   const std::string scene = source_path("tests/scenes/tiny.toml").string();
   for (const char* fault : {"ENOSPC", "EROFS", "EIO"}) {
     const fs::path json = dir / (std::string(fault) + ".json");
@@ -130,7 +130,7 @@ TEST(ExitStatus, Environment3FullDiskReadOnlyAndDeviceErrorNameThePath) {
 // A run whose disk fills up part-way stops with 3 and the file named, leaves nothing
 // half-written, and runs to the end once there is room again.
 TEST(ExitStatus, Environment3MidRunLeavesNoHalfWrittenFileAndTheRunCompletesLater) {
-  const fs::path dir = test::fresh_dir("exit3run");
+  const fs::path dir = test::temp_dir("exit3run");
   // Writes of a run: scene.toml, the bed, the first snapshot, ..., summary.json.
   for (const char* fault : {"ENOSPC@2", "EIO@3"}) {
     const auto r = run_rootdem(small_run(dir / "run", dir / "beds"), {std::string("ROOTDEM_WRITE_FAULT=") + fault});
@@ -147,7 +147,7 @@ TEST(ExitStatus, Environment3MidRunLeavesNoHalfWrittenFileAndTheRunCompletesLate
 
 // Two writers of one directory: the second is refused with 3, naming the directory and the holder.
 TEST(ExitStatus, Environment3ForADirectoryInUse) {
-  const fs::path dir = test::fresh_dir("exit3lock");
+  const fs::path dir = test::temp_dir("exit3lock");
   {
     const DirectoryLock held(dir / "run", ".rootdem-run.lock", DirectoryLock::Mode::Exclusive, "test", "");
     const auto r = run_rootdem(small_run(dir / "run", dir / "beds"));
@@ -175,7 +175,7 @@ TEST(ExitStatus, Environment3ForADirectoryInUse) {
 // refused): a full tmpfs and a read-only one. Skipped, saying so, elsewhere.
 TEST(ExitStatus, Environment3OnARealFullAndReadOnlyFileSystem) {
   if (::geteuid() != 0 || std::system("unshare -m true >/dev/null 2>&1") != 0) GTEST_SKIP() << "needs root and mount namespaces";
-  const fs::path dir = test::fresh_dir("exit3fs");
+  const fs::path dir = test::temp_dir("exit3fs");
   const fs::path mnt = dir / "mnt";
   fs::create_directories(mnt);
   const std::string tiny = source_path("tests/scenes/tiny.toml").string();
@@ -193,15 +193,15 @@ TEST(ExitStatus, Environment3OnARealFullAndReadOnlyFileSystem) {
     const int status = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(status));
     if (WEXITSTATUS(status) == 99) GTEST_SKIP() << "this machine refuses tmpfs mounts";
-    EXPECT_EQ(WEXITSTATUS(status), 3) << test::read_file(log);
-    EXPECT_NE(test::read_file(log).find("cannot write " + (mnt / "check.json").string() + ": " + c.says), std::string::npos)
-        << test::read_file(log);
+    EXPECT_EQ(WEXITSTATUS(status), 3) << test::read_bytes(log);
+    EXPECT_NE(test::read_bytes(log).find("cannot write " + (mnt / "check.json").string() + ": " + c.says), std::string::npos)
+        << test::read_bytes(log);
   }
   fs::remove_all(dir);
 }
 
 TEST(ExitStatus, Internal4SaysPleaseReport) {
-  const fs::path dir = test::fresh_dir("exit4");
+  const fs::path dir = test::temp_dir("exit4");
   const auto r = run_rootdem({"check", source_path("tests/scenes/tiny.toml").string(), "--json", (dir / "x.json").string()},
                              {"ROOTDEM_WRITE_FAULT=bug@1"});
   EXPECT_EQ(r.exit_code, 4) << r.output;
@@ -214,7 +214,7 @@ TEST(ExitStatus, Internal4SaysPleaseReport) {
 // A report in which every check is skipped has decided nothing: 5, neither pass nor fail. The
 // figures are not what this test is about: `true` stands in for the plot interpreter.
 TEST(ExitStatus, Inconclusive5WhenNoCheckIsEvaluated) {
-  const fs::path dir = test::fresh_dir("exit5");
+  const fs::path dir = test::temp_dir("exit5");
   const auto r = run_rootdem({"report", "--out", (dir / "out").string(), "--bed-cache", (dir / "beds").string(), "-q",
                               "--seeds", "1", "--cases", "uniform", "--skip-check", "all",
                               "--scene-uniform", source_path("tests/scenes/tiny.toml").string(),

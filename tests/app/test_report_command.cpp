@@ -7,7 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "tests/app/app_test_support.hpp"
+#include "tests/support/rootdem_command.hpp"
 
 namespace rootdem {
 
@@ -32,7 +32,7 @@ std::vector<std::string> with(std::vector<std::string> args, const std::vector<s
   return args;
 }
 
-nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(test::read_file(p)); }
+nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(test::read_bytes(p)); }
 
 const nlohmann::json& check_named(const nlohmann::json& report, const std::string& name) {
   for (const auto& c : report["checks"])
@@ -49,12 +49,12 @@ fs::file_time_type summary_time(const nlohmann::json& report, const fs::path& ou
 }  // namespace
 
 TEST(ReportCommand, TinyScenesGiveRealVerdictsAndReRunsReuseTheRuns) {
-  const fs::path dir = test::fresh_dir("report");
+  const fs::path dir = test::temp_dir("report");
   const fs::path out = dir / "out";
   const auto t0 = std::chrono::steady_clock::now();
   const auto first = run_rootdem(with(tiny_report(out, dir / "beds"), {"--cases", "uniform,penetrometer"}));
   const double first_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const std::string text = test::read_file(out / "report.json");
+  const std::string text = test::read_bytes(out / "report.json");
   ASSERT_FALSE(text.empty()) << first.output;
   EXPECT_EQ(text.find("NaN"), std::string::npos);
   EXPECT_EQ(text.find(": nan"), std::string::npos) << text.substr(std::min(text.size(), text.find(": nan")), 200);
@@ -98,7 +98,7 @@ TEST(ReportCommand, TinyScenesGiveRealVerdictsAndReRunsReuseTheRuns) {
   EXPECT_TRUE(fs::exists(out / "report.html"));
   for (const auto& f : r["figures"]) EXPECT_TRUE(fs::exists(out / f["file"].get<std::string>())) << f;
   EXPECT_GE(r["figures"].size(), 5u);  // strip, growth, cap reaction, log-log, penetrometer
-  EXPECT_NE(test::read_file(out / "report.html").find("Calibrated quantities"), std::string::npos);
+  EXPECT_NE(test::read_bytes(out / "report.html").find("Calibrated quantities"), std::string::npos);
 
   // Again, every check left out: nothing evaluated is exit 5 and says so, never "passed".
   const auto before = summary_time(r, out, "uniform");
@@ -130,7 +130,7 @@ TEST(ReportCommand, TinyScenesGiveRealVerdictsAndReRunsReuseTheRuns) {
 }
 
 TEST(ReportCommand, AFailingCheckGivesExitOneAfterWritingTheReport) {
-  const fs::path dir = test::fresh_dir("reportfail");
+  const fs::path dir = test::temp_dir("reportfail");
   // A study folder as `rootdem study` leaves it: its chart is copied, its headline numbers shown.
   fs::create_directories(dir / "studies" / "stability");
   std::ofstream(dir / "studies" / "stability" / "stability.json") << R"({"predicted_critical_dt_s": 9.8e-05, "measured_blowup_dt_s": 0.0001, "rows": [1, 2]})";
@@ -150,7 +150,7 @@ TEST(ReportCommand, AFailingCheckGivesExitOneAfterWritingTheReport) {
   EXPECT_DOUBLE_EQ(j["studies"]["stability"]["headline"]["predicted_critical_dt_s"].get<double>(), 9.8e-05);
   EXPECT_FALSE(j["studies"]["stability"]["headline"].contains("rows"));
   EXPECT_TRUE(fs::exists(dir / "out" / "studies" / "stability_chart.png"));
-  EXPECT_NE(test::read_file(dir / "out" / "report.html").find("measured_blowup_dt_s"), std::string::npos);
+  EXPECT_NE(test::read_bytes(dir / "out" / "report.html").find("measured_blowup_dt_s"), std::string::npos);
   // Two-layer and penetrometer checks are listed as not requested with --cases uniform, not failed.
   for (const auto& c : j["checks"]) {
     const std::string name = c["name"];
@@ -163,7 +163,7 @@ TEST(ReportCommand, AFailingCheckGivesExitOneAfterWritingTheReport) {
 }
 
 TEST(ReportCommand, BadInputIsOneClearLineAndWritesNothing) {
-  const fs::path dir = test::fresh_dir("reportbad");
+  const fs::path dir = test::temp_dir("reportbad");
   struct Case {
     std::vector<std::string> extra;
     std::string says;
@@ -189,7 +189,7 @@ TEST(ReportCommand, BadInputIsOneClearLineAndWritesNothing) {
 }
 
 TEST(CompareCommand, WritesTheSideBySideFigureAndItsNumbers) {
-  const fs::path dir = test::fresh_dir("compare");
+  const fs::path dir = test::temp_dir("compare");
   const auto sim = run_rootdem({"simulate", test::source_path("tests/scenes/tiny.toml").string(), "--out", (dir / "run").string(),
                                 "-q", "--bed-cache", (dir / "beds").string(), "--set", "soil.count=600", "--set",
                                 "box.generation_height_mm=70.0", "--set", "consolidation.duration_s=0.12", "--set",

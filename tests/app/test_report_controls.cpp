@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tests/app/app_test_support.hpp"
+#include "tests/support/rootdem_command.hpp"
 
 namespace rootdem {
 
@@ -57,7 +57,7 @@ Verdict verdict_of(const std::vector<std::string>& args, const fs::path& out, co
   }
   const fs::path json = out / "report.json";
   if (!fs::exists(json)) return v;
-  const auto report = nlohmann::json::parse(test::read_file(json));
+  const auto report = nlohmann::json::parse(test::read_bytes(json));
   for (const auto& c : report["checks"])
     if (c["name"] == check) v.check = c;
   return v;
@@ -78,7 +78,7 @@ void expect_verdict(const Verdict& v, bool passed) {
 
 TEST(Controls, RootWithoutSoilContactsIsALine) {
   // One report, two negative controls: a root that meets no grain grows as a line with no reaction.
-  const fs::path dir = test::fresh_dir("ctl-line");
+  const fs::path dir = test::temp_dir("ctl-line");
   // Through no soil the root grows about 2 m/s: 0.03 s keeps it clear of the floor, where it would
   // buckle against the wall and stop being a line for a reason the control is not about.
   const auto args = with(controls_report(dir / "out", "uniform"), {"--set", "controls.root_soil_contacts=false", "--set",
@@ -94,7 +94,7 @@ TEST(Controls, CoilingRootIsNotALine) {
   // Positive control: without bending stiffness the chain of central springs buckles into coils
   // under the growth spring's push (experiments/coiling); within 0.05 s of growth the four roots
   // reach tortuosity 4.6–7.9 (D − D_line +0.053 [0.015, 0.092] when this control was set).
-  const fs::path dir = test::fresh_dir("ctl-coil");
+  const fs::path dir = test::temp_dir("ctl-coil");
   const auto v = verdict_of(with(controls_report(dir / "out", "uniform"),
                                  {"--set", "root.growth_reaction=\"neighbour\"", "--set", "root.anchor_mature=false",
                                   "--set", "root.bending_stiffness_N_m2=0.0", "--set", "growth.duration_s=0.05", "--set",
@@ -105,7 +105,7 @@ TEST(Controls, CoilingRootIsNotALine) {
 }
 
 TEST(Controls, CapReactionWithoutGravityHasNoTrend) {
-  const fs::path dir = test::fresh_dir("ctl-nograv");
+  const fs::path dir = test::temp_dir("ctl-nograv");
   const auto v = verdict_of(with(controls_report(dir / "out", "uniform"), {"--set", "controls.gravity_after_consolidation=false"}),
                             dir / "out", "uniform_cap_reaction_rises_with_depth");
   expect_verdict(v, false);
@@ -121,7 +121,7 @@ TEST(Controls, CapReactionRisesInABedHeavierWithDepth) {
   // A weak spring in the uniform bed was tried first and does not work on the momentum-conserving
   // root: held back, it turns aside instead of pushing on (tip 13–28 mm deep over 0.16 s; slope
   // +0.0018 [-0.0006, 0.0042]; experiments/REPORT.md).
-  const fs::path dir = test::fresh_dir("ctl-heavier");
+  const fs::path dir = test::temp_dir("ctl-heavier");
   const auto v = verdict_of(with(controls_report(dir / "out", "uniform", 6),
                                  {"--set", "soil.stiffness_rule=\"keep_pair_frequency\"", "--set",
                                   "soil.layers=[{name=\"a\", density_g_cm3=1.0, fraction=0.25}, {name=\"b\", density_g_cm3=2.0, fraction=0.25}, "
@@ -136,7 +136,7 @@ TEST(Controls, OneDensityHasNoLayerDifference) {
   // change of soil. (Within one root, the deeper window meanders more even so: that is why the check
   // subtracts the uniform roots' windows at the same depth.) 0.1 s of growth: the merged root grows
   // fast enough that 3 of the 6 two-layer roots give windows (0.2 s gave 4, at three times the cost).
-  const fs::path dir = test::fresh_dir("ctl-onedens");
+  const fs::path dir = test::temp_dir("ctl-onedens");
   const auto v = verdict_of(with(controls_report(dir / "out", "uniform,two_layer", 6),
                                  {"--set", "soil.layers=[{name=\"u\", density_g_cm3=2.0, fraction=1.0}]", "--set",
                                   "growth.duration_s=0.1", "--set", "output.times_s=[0.0, 0.1]", "--two-layer-set",
@@ -151,7 +151,7 @@ TEST(Controls, OneDensityHasNoLayerDifference) {
 // pile up ahead of it), which is the probe's speed, not the soil's weight. At 70 mm/s: gravity off
 // −3.6e-5 [−4.0e-5, −3.2e-5], gravity on +3.1e-3 [2.0e-3, 4.2e-3].
 TEST(Controls, PenetrometerWithoutGravityHasNoTrend) {
-  const fs::path dir = test::fresh_dir("ctl-pen-nograv");
+  const fs::path dir = test::temp_dir("ctl-pen-nograv");
   const auto v = verdict_of(with(controls_report(dir / "out", "penetrometer"),
                                  {"--probes", "1mm_mu0.5", "--probe-set", "penetrometer.speed_mm_s=70.0", "--set",
                                   "controls.gravity_after_consolidation=false"}),
@@ -162,7 +162,7 @@ TEST(Controls, PenetrometerWithoutGravityHasNoTrend) {
 
 TEST(Controls, PenetrometerResistanceRisesWithDepth) {
   // Positive control: the same probe in the same beds with gravity on.
-  const fs::path dir = test::fresh_dir("ctl-pen");
+  const fs::path dir = test::temp_dir("ctl-pen");
   const auto v = verdict_of(with(controls_report(dir / "out", "penetrometer"),
                                  {"--probes", "1mm_mu0.5", "--probe-set", "penetrometer.speed_mm_s=70.0"}),
                             dir / "out",
@@ -180,7 +180,7 @@ std::vector<std::string> weak_spring() {
 
 TEST(Controls, StallPredictionHoldsForAWeakSpring) {
   // Positive control: the roots must stall where the root-like probe meets the spring's push.
-  const fs::path dir = test::fresh_dir("ctl-stall");
+  const fs::path dir = test::temp_dir("ctl-stall");
   const auto v = verdict_of(with(controls_report(dir / "out", "uniform,penetrometer", 6), weak_spring()), dir / "out",
                             "penetrometer_stall_depth_prediction");
   expect_verdict(v, true);
@@ -190,7 +190,7 @@ TEST(Controls, StallPredictionHoldsForAWeakSpring) {
 TEST(Controls, StallPredictionFromTheWrongProbeFails) {
   // The same roots against a 10 mm probe's curve: it reaches the spring's push a few millimetres
   // down, where the 1 mm roots still grow on, so the prediction is contradicted.
-  const fs::path dir = test::fresh_dir("ctl-stall-wrong");
+  const fs::path dir = test::temp_dir("ctl-stall-wrong");
   const auto v = verdict_of(with(with(controls_report(dir / "out", "uniform,penetrometer", 6), weak_spring()),
                                  {"--probe-set", "penetrometer.diameter_mm=10.0"}),
                             dir / "out", "penetrometer_stall_depth_prediction");

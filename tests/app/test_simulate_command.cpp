@@ -8,7 +8,7 @@
 #include <sys/wait.h>
 #include <thread>
 
-#include "tests/app/app_test_support.hpp"
+#include "tests/support/rootdem_command.hpp"
 
 namespace rootdem {
 
@@ -49,20 +49,20 @@ TEST(CheckCommand, PapersTimeStepIsRefusedWithTheNumbers) {
 }
 
 TEST(SimulateCommand, WritesTheRunFiles) {
-  const fs::path dir = test::fresh_dir("simulate");
+  const fs::path dir = test::temp_dir("simulate");
   const auto r = run_rootdem(tiny_run(dir / "run", dir / "beds"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* f : {"summary.json", "timeseries.csv", "root.csv", "root.rsml", "scene.toml"})
     EXPECT_TRUE(fs::exists(dir / "run" / f)) << f;
   EXPECT_FALSE(fs::exists(dir / "run" / "checkpoint.rdck")) << "a finished run keeps no checkpoint";
-  const auto summary = nlohmann::json::parse(test::read_file(dir / "run" / "summary.json"));
+  const auto summary = nlohmann::json::parse(test::read_bytes(dir / "run" / "summary.json"));
   for (const char* key : {"root_length_mm", "tip_depth_mm", "steps", "particles", "dt_s", "wall_time_s",
                           "particle_steps_per_s", "fractal_dimension", "status", "render_ms_per_frame",
                           "cap_reaction_depth_slope_N_per_mm", "tortuosity", "lateral_deviation_mm", "stiffenings",
                           "mean_element_time_s", "surface_heave_mm", "energy_ledger_J", "calibration"})
     EXPECT_TRUE(summary.contains(key)) << key;
   EXPECT_EQ(summary["status"], "ok");
-  const std::string ts = test::read_file(dir / "run" / "timeseries.csv");
+  const std::string ts = test::read_bytes(dir / "run" / "timeseries.csv");
   // The contract's columns first, in their order; later ones are appended.
   EXPECT_EQ(ts.substr(0, ts.find('\n')),
             "t_sim_s,t_exp_h,root_length_mm,tip_x_mm,tip_depth_mm,cap_reaction_N,elements,surface_heave_mm,stiffenings,"
@@ -82,7 +82,7 @@ TEST(SimulateCommand, WritesTheRunFiles) {
 }
 
 TEST(SimulateCommand, BadInputIsOneLineAndWritesNothing) {
-  const fs::path dir = test::fresh_dir("badinput");
+  const fs::path dir = test::temp_dir("badinput");
   auto r = run_rootdem({"simulate", "no-such-scene.toml", "--out", (dir / "a").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(lines(r.output), 1) << r.output;
@@ -104,7 +104,7 @@ TEST(SimulateCommand, BadInputIsOneLineAndWritesNothing) {
 }
 
 TEST(SimulateCommand, KilledRunResumesToTheSameResult) {
-  const fs::path dir = test::fresh_dir("kill");
+  const fs::path dir = test::temp_dir("kill");
   const double growth = 0.3;
   ASSERT_EQ(run_rootdem(tiny_run(dir / "whole", dir / "beds", growth)).exit_code, 0);
 
@@ -121,8 +121,8 @@ TEST(SimulateCommand, KilledRunResumesToTheSameResult) {
   const auto r = run_rootdem({"simulate", "--resume", "--out", (dir / "killed").string(), "--bed-cache",
                               (dir / "beds").string(), "-q", "--threads", "1"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(test::read_file(dir / "killed" / "timeseries.csv"), test::read_file(dir / "whole" / "timeseries.csv"));
-  EXPECT_EQ(test::read_file(dir / "killed" / "root.csv"), test::read_file(dir / "whole" / "root.csv"));
+  EXPECT_EQ(test::read_bytes(dir / "killed" / "timeseries.csv"), test::read_bytes(dir / "whole" / "timeseries.csv"));
+  EXPECT_EQ(test::read_bytes(dir / "killed" / "root.csv"), test::read_bytes(dir / "whole" / "root.csv"));
 
   const auto again = run_rootdem({"simulate", "--resume", "--out", (dir / "killed").string()});
   EXPECT_EQ(again.exit_code, 2);

@@ -1,12 +1,12 @@
 // `rootdem study`: bad input gets one line and a non-zero exit, before anything is written.
 #include <gtest/gtest.h>
 
-#include "tests/app/app_test_support.hpp"
+#include "tests/support/rootdem_command.hpp"
 
 namespace rootdem::test {
 
 TEST(StudyCommand, UnknownStudyIsOneLineError) {
-  const auto dir = fresh_dir("study_unknown");
+  const auto dir = temp_dir("study_unknown");
   const CommandResult r = run_rootdem({"study", "stabilty", "--out", (dir / "out").string()});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("unknown study 'stabilty'"), std::string::npos) << r.output;

@@ -4,18 +4,18 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "tests/app/app_test_support.hpp"
+#include "tests/support/rootdem_command.hpp"
 
 namespace rootdem::test {
 
 TEST(StudyFlexibility, QuickStudyWritesItsChartDataAndFit) {
-  const auto dir = fresh_dir("study_flexibility");
+  const auto dir = temp_dir("study_flexibility");
   const CommandResult r = run_rootdem({"study", "flexibility", "--quick", "--out", (dir / "out").string(),
                                        "--bed-cache", (dir / "beds").string()});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* f : {"flexibility.json", "flexibility_points.csv", "flexibility_runs.csv", "flexibility.png"})
     EXPECT_TRUE(std::filesystem::exists(dir / "out" / f)) << f;
-  const auto j = nlohmann::json::parse(read_file(dir / "out" / "flexibility.json"));
+  const auto j = nlohmann::json::parse(read_bytes(dir / "out" / "flexibility.json"));
   ASSERT_EQ(j["points"].size(), 4u);
   double previous_eta = 1e300;
   for (const auto& p : j["points"]) {

@@ -1,6 +1,10 @@
 // rootdem sweep: expansion, resume after a kill, shards and MPI give the rows of a plain run, and a
 // bad sweep file is refused before anything runs.
 #include <chrono>
+#include <fcntl.h>
+#include <sys/file.h>
+#include <time.h>
+#include <unistd.h>
 #include <csignal>
 #include <gtest/gtest.h>
 #include <fstream>
@@ -9,7 +13,9 @@
 #include <sys/wait.h>
 #include <thread>
 
-#include "tests/app/app_test_support.hpp"
+#include "tests/support/rootdem_command.hpp"
+#include "workflow/run_lock.hpp"
+#include "workflow/sweep_table.hpp"
 
 namespace rootdem {
 
@@ -22,18 +28,48 @@ const std::string kSweep = test::source_path("experiments/sweeps/smoke.toml").st
 
 // sweep.csv without the timing columns (wall time, throughput), which differ between runs.
 std::string rows_without_timing(const fs::path& csv) {
-  std::istringstream in(test::read_file(csv));
+  const workflow::SweepTable table = workflow::read_sweep_table(csv);
   std::ostringstream out;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-    // Columns: id, seed, 2 parameters, status, 10 results, wall_time_s, particle_steps_per_s, message.
-    for (std::size_t k = 0; k < cells.size(); ++k)
-      if (k != 15 && k != 16) out << cells[k] << ',';
+  for (const auto& column : table.columns)
+    if (column != "wall_time_s" && column != "particle_steps_per_s") out << column << ',';
+  out << '\n';
+  for (const auto& row : table.rows) {
+    for (const auto& column : table.columns)
+      if (column != "wall_time_s" && column != "particle_steps_per_s") out << row.at(column) << ',';
     out << '\n';
   }
   return out.str();
+}
+
+// A pid no process has: a child that has exited and been reaped.
+int gone_pid() {
+  const pid_t pid = ::fork();
+  if (pid == 0) ::_exit(0);
+  ::waitpid(pid, nullptr, 0);
+  return pid;
+}
+
+// A child process holding run directory `dir`'s lock, as a killed sweep's dying run does, for
+// `hold_ms`; returns once it holds it.
+pid_t hold_run_directory(const fs::path& dir, int hold_ms) {
+  fs::create_directories(dir);
+  int ready[2];
+  if (::pipe(ready) != 0) return -1;
+  const std::string file = (dir / workflow::kRunLockFile).string();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int fd = ::open(file.c_str(), O_RDWR | O_CREAT, 0644);
+    if (fd < 0 || ::flock(fd, LOCK_EX) != 0) ::_exit(1);
+    (void)!::write(ready[1], "x", 1);
+    const timespec t{hold_ms / 1000, (hold_ms % 1000) * 1000000L};
+    ::nanosleep(&t, nullptr);
+    ::_exit(0);
+  }
+  char c = 0;
+  ::close(ready[1]);
+  (void)!::read(ready[0], &c, 1);
+  ::close(ready[0]);
+  return pid;
 }
 
 std::vector<std::string> sweep_args(const fs::path& out, const fs::path& beds) {
@@ -43,7 +79,7 @@ std::vector<std::string> sweep_args(const fs::path& out, const fs::path& beds) {
 }  // namespace
 
 TEST(SweepCommand, ExpandsRunsAndGathers) {
-  const fs::path dir = test::fresh_dir("sweep");
+  const fs::path dir = test::temp_dir("sweep");
   auto args = sweep_args(dir / "clean", dir / "beds");
   args.insert(args.end(), {"--jobs", "2"});
   const auto r = run_rootdem(args);
@@ -69,14 +105,14 @@ TEST(SweepCommand, ExpandsRunsAndGathers) {
                           " -n 2 --allow-run-as-root --oversubscribe -x ASAN_OPTIONS=detect_leaks=0 " + ROOTDEM_EXE + " sweep " +
                           kSweep + " --out " + (dir / "mpi").string() + " --bed-cache " + (dir / "beds").string() +
                           " --no-render -q --threads-per-run 1 > " + (dir / "mpi.log").string() + " 2>&1";
-  ASSERT_EQ(std::system(mpi.c_str()), 0) << test::read_file(dir / "mpi.log");
+  ASSERT_EQ(std::system(mpi.c_str()), 0) << test::read_bytes(dir / "mpi.log");
   EXPECT_EQ(rows_without_timing(dir / "mpi" / "sweep.csv"), rows);
 #endif
   fs::remove_all(dir);
 }
 
 TEST(SweepCommand, ResumesAfterAKillWithoutRedoingFinishedRuns) {
-  const fs::path dir = test::fresh_dir("sweepkill");
+  const fs::path dir = test::temp_dir("sweepkill");
   ASSERT_EQ(run_rootdem(sweep_args(dir / "clean", dir / "beds")).exit_code, 0);
   const int pid = test::start_rootdem(sweep_args(dir / "killed", dir / "beds"), dir / "killed.log");
   auto finished = [&] {
@@ -104,8 +140,38 @@ TEST(SweepCommand, ResumesAfterAKillWithoutRedoingFinishedRuns) {
   fs::remove_all(dir);
 }
 
+// The two faults a SIGKILL of a sweep left (experiments/FAULTS.md): a dying run still holding its
+// directory when the sweep is run again, and a stale temporary in a run that had finished.
+TEST(SweepCommand, WaitsForADyingRunAndSweepsStaleTemporariesOfFinishedRuns) {
+  const fs::path dir = test::temp_dir("sweepfaults");
+  auto gather = sweep_args(dir / "s", dir / "beds");
+  gather.push_back("--gather");
+  ASSERT_EQ(run_rootdem(gather).exit_code, 0);
+  const auto plan = workflow::read_sweep_table(dir / "s" / "sweep.csv");
+  ASSERT_GE(plan.rows.size(), 4u);
+  auto shard = [&](const char* s) {
+    auto a = sweep_args(dir / "s", dir / "beds");
+    a.insert(a.end(), {"--shard", s});
+    return a;
+  };
+  // Shard 1/4 holds rows 1, 5, ...: row 1's directory is held for 1.5 s when the sweep starts.
+  const fs::path held = dir / "s" / "runs" / plan.rows[1].at("id");
+  const pid_t holder = hold_run_directory(held, 1500);
+  ASSERT_GT(holder, 0);
+  const auto r = run_rootdem(shard("1/4"));
+  ::waitpid(holder, nullptr, 0);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(workflow::run_state(held), workflow::RunState::Done);
+  // A finished run holding a dead process's checkpoint temporary: the next sweep removes it.
+  const fs::path stale = held / ("checkpoint.rdck.tmp" + std::to_string(gone_pid()));
+  std::ofstream(stale) << "half a checkpoint";
+  ASSERT_EQ(run_rootdem(shard("1/4")).exit_code, 0);
+  EXPECT_FALSE(fs::exists(stale));
+  fs::remove_all(dir);
+}
+
 TEST(SweepCommand, UnknownKeyIsRefusedBeforeAnythingRuns) {
-  const fs::path dir = test::fresh_dir("sweepbad");
+  const fs::path dir = test::temp_dir("sweepbad");
   const fs::path file = dir / "bad.toml";
   std::ofstream(file) << "[sweep]\nscene = \"" << test::source_path("tests/scenes/tiny.toml").string()
                       << "\"\nseeds = 2\n[parameters]\n\"root.elongation_rte_mm_s\" = [1.0, 2.0]\n";

@@ -11,8 +11,7 @@ add_executable(format_tests
   test_snapshot_build.cpp
   test_snapshot_format.cpp
   test_vtp.cpp
-  ${CMAKE_SOURCE_DIR}/tests/sim/sim_test_support.cpp
 )
-target_link_libraries(format_tests PRIVATE rootdem_sim GTest::gtest_main)
+target_link_libraries(format_tests PRIVATE rootdem_test_worlds GTest::gtest_main)
 target_compile_definitions(format_tests PRIVATE ROOTDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(format_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS formats TIMEOUT 120)

@@ -12,7 +12,7 @@
 #include "sim/export_lammps.hpp"
 #include "sim/scene_toml.hpp"
 #include "sim/simulation.hpp"
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 namespace rootdem {
 namespace {

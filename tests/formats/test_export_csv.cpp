@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "sim/export_csv.hpp"
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 namespace rootdem {
 namespace {

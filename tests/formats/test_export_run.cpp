@@ -7,7 +7,7 @@
 #include "sim/export_vtp.hpp"
 #include "sim/lammps_data.hpp"
 #include "sim/snapshot_io.hpp"
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 namespace rootdem {
 namespace {

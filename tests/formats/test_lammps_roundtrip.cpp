@@ -11,7 +11,7 @@
 
 #include "sim/export_lammps.hpp"
 #include "sim/lammps_data.hpp"
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 namespace rootdem {
 namespace {

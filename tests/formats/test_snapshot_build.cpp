@@ -10,7 +10,7 @@
 #include "sim/simulation.hpp"
 #include "sim/snapshot_build.hpp"
 #include "sim/world.hpp"
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 namespace rootdem {
 namespace {

@@ -8,7 +8,7 @@
 #include "common/binary_io.hpp"
 #include "common/error.hpp"
 #include "sim/snapshot_io.hpp"
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 namespace rootdem {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "common/error.hpp"
 #include "sim/export_vtp.hpp"
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 namespace rootdem {
 namespace {

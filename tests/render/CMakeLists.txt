@@ -12,12 +12,12 @@ add_executable(render_tests
   test_render_command.cpp
   test_snapshot_roundtrip.cpp
 )
-target_link_libraries(render_tests PRIVATE rootdem_render nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(render_tests PRIVATE rootdem_render rootdem_test_support nlohmann_json::nlohmann_json GTest::gtest_main)
 # The command tests run the real program.
 add_dependencies(render_tests rootdem)
 target_compile_definitions(render_tests PRIVATE ROOTDEM_EXE="$<TARGET_FILE:rootdem>" ROOTDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render TIMEOUT 120)
 
 add_executable(render_movie_tests test_movie.cpp)
-target_link_libraries(render_movie_tests PRIVATE rootdem_render_movie GTest::gtest_main)
+target_link_libraries(render_movie_tests PRIVATE rootdem_render_movie rootdem_test_support GTest::gtest_main)
 gtest_discover_tests(render_movie_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render TIMEOUT 120)

@@ -11,7 +11,7 @@
 #include "render/force_legend.hpp"
 #include "render/force_view.hpp"
 #include "render/frame_renderer.hpp"
-#include "render_test_support.hpp"
+#include "tests/support/render_builders.hpp"
 
 namespace rootdem::render {
 namespace {

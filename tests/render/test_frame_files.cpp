@@ -6,13 +6,14 @@
 #include "common/error.hpp"
 #include "render/frame_files.hpp"
 #include "render/synthetic_bed.hpp"
-#include "render_test_support.hpp"
+#include "tests/support/render_builders.hpp"
 
 namespace rootdem::render {
 namespace {
 
 namespace fs = std::filesystem;
 using testing::TempDir;
+using testing::at_scale;
 
 Snapshot bed_at(double t_sim_s, double t_exp_h) {
   SyntheticBedDef def;
@@ -24,12 +25,6 @@ Snapshot bed_at(double t_sim_s, double t_exp_h) {
   s.t_sim_s = t_sim_s;
   s.t_exp_h = t_exp_h;
   return s;
-}
-
-RenderOptions at_scale(double s) {
-  RenderOptions o;
-  o.scale_px_per_mm = s;
-  return o;
 }
 
 std::vector<std::string> names_in(const fs::path& dir) {

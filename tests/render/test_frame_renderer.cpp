@@ -10,19 +10,14 @@
 #include "render/gl_context.hpp"
 #include "render/photo_palette.hpp"
 #include "render/synthetic_bed.hpp"
-#include "render_test_support.hpp"
+#include "tests/support/render_builders.hpp"
 
 namespace rootdem::render {
 namespace {
 
 using testing::add_disk;
+using testing::at_scale;
 using testing::empty_box;
-
-RenderOptions at_scale(double s) {
-  RenderOptions o;
-  o.scale_px_per_mm = s;
-  return o;
-}
 
 cv::Vec3b bgr_of(const Rgb& c) {
   return {static_cast<std::uint8_t>(std::lround(c.b * 255)), static_cast<std::uint8_t>(std::lround(c.g * 255)),

@@ -6,18 +6,13 @@
 
 #include "common/error.hpp"
 #include "render/image_geometry.hpp"
-#include "render_test_support.hpp"
+#include "tests/support/render_builders.hpp"
 
 namespace rootdem::render {
 namespace {
 
 using testing::empty_box;
-
-RenderOptions at_scale(double s) {
-  RenderOptions o;
-  o.scale_px_per_mm = s;
-  return o;
-}
+using testing::at_scale;
 
 std::string input_error_of(const Snapshot& snap, const RenderOptions& o) {
   try {

@@ -8,20 +8,15 @@
 #include "render/frame_renderer.hpp"
 #include "render/photo_palette.hpp"
 #include "render/synthetic_bed.hpp"
-#include "render_test_support.hpp"
+#include "tests/support/render_builders.hpp"
 
 namespace rootdem::render {
 namespace {
 
 using testing::add_disk;
+using testing::at_scale;
 using testing::centroid_px;
 using testing::empty_box;
-
-RenderOptions at_scale(double s) {
-  RenderOptions o;
-  o.scale_px_per_mm = s;
-  return o;
-}
 
 // Disks on a jittered grid, none overlapping, radii cycling through the paper's sizes and a big one.
 Snapshot scattered_roots(double box_mm, std::size_t n) {

@@ -7,7 +7,7 @@
 
 #include "common/error.hpp"
 #include "render/movie_writer.hpp"
-#include "render_test_support.hpp"
+#include "tests/support/render_builders.hpp"
 
 namespace rootdem::render {
 namespace {

@@ -9,7 +9,8 @@
 #include <sys/wait.h>
 
 #include "render/synthetic_bed.hpp"
-#include "render_test_support.hpp"
+#include "tests/support/render_builders.hpp"
+#include "tests/support/rootdem_command.hpp"
 #include "sim/snapshot_io.hpp"
 
 namespace rootdem::render {
@@ -18,11 +19,6 @@ namespace {
 namespace fs = std::filesystem;
 using testing::TempDir;
 
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
 std::string quoted(const fs::path& p) {
   std::string q = "'";
   q += p.string();
@@ -30,20 +26,8 @@ std::string quoted(const fs::path& p) {
   return q;
 }
 
-Result run_rootdem(const std::string& args) {
-  std::string cmd = quoted(ROOTDEM_EXE);
-  cmd += ' ';
-  cmd += args;
-  cmd += " 2>&1";
-  Result r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, pipe)) r.output += buf;
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = test::CommandResult;
+Result run_rootdem(const std::string& args) { return test::run_rootdem_shell(args); }
 
 
 // Contacts between each disk and the next one, forces rising along the list, as a stand-in for

@@ -6,7 +6,7 @@
 #include "common/error.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/synthetic_bed.hpp"
-#include "render_test_support.hpp"
+#include "tests/support/render_builders.hpp"
 #include "sim/snapshot_io.hpp"
 
 namespace rootdem::render {

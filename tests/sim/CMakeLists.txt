@@ -16,15 +16,14 @@ add_executable(sim_tests
   test_simulation_resume.cpp
   test_stability.cpp
   test_two_disk_collision.cpp
-  sim_test_support.cpp
 )
-target_link_libraries(sim_tests PRIVATE rootdem_sim GTest::gtest_main)
+target_link_libraries(sim_tests PRIVATE rootdem_test_worlds GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE ROOTDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The paired equivalence test of sleeping soil (8 packings): label "ensemble", run by the Release
 # preset only (CMakePresets.json excludes the label from the sanitizer run).
-add_executable(sim_ensemble_tests test_sleeping_equivalence.cpp sim_test_support.cpp)
-target_link_libraries(sim_ensemble_tests PRIVATE rootdem_sim GTest::gtest_main)
+add_executable(sim_ensemble_tests test_sleeping_equivalence.cpp)
+target_link_libraries(sim_ensemble_tests PRIVATE rootdem_test_worlds GTest::gtest_main)
 target_compile_definitions(sim_ensemble_tests PRIVATE ROOTDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(sim_ensemble_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ensemble)

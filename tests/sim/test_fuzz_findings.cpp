@@ -16,7 +16,7 @@
 #include "sim/simulation.hpp"
 #include "sim/snapshot.hpp"
 #include "sim/world_state_io.hpp"
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 namespace rootdem {
 namespace {

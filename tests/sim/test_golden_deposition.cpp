@@ -14,7 +14,7 @@
 
 #include "sim/soil_generation.hpp"
 #include "sim/world.hpp"
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 namespace rootdem {
 

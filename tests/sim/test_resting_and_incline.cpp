@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "sim/world.hpp"
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 namespace rootdem {
 

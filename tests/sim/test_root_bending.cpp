@@ -8,7 +8,7 @@
 #include "sim/root_model.hpp"
 #include "sim/stability.hpp"
 #include "sim/species.hpp"
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 namespace rootdem {
 

@@ -7,7 +7,7 @@
 #include "sim/root_model.hpp"
 #include "sim/scene_toml.hpp"
 #include "sim/simulation.hpp"
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 namespace rootdem {
 

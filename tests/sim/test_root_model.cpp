@@ -9,7 +9,7 @@
 #include "sim/scene_toml.hpp"
 #include "sim/simulation.hpp"
 #include "sim/world.hpp"
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 namespace rootdem {
 

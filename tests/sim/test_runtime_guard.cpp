@@ -6,7 +6,7 @@
 #include "sim/root_model.hpp"
 #include "sim/runtime_guard.hpp"
 #include "sim/soil_generation.hpp"
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 namespace rootdem {
 

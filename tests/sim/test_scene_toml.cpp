@@ -4,7 +4,7 @@
 
 #include "common/error.hpp"
 #include "sim/scene_toml.hpp"
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 namespace rootdem {
 

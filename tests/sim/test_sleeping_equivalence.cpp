@@ -18,7 +18,7 @@
 
 #include "sim/scene_toml.hpp"
 #include "sim/simulation.hpp"
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 namespace rootdem {
 

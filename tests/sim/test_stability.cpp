@@ -5,7 +5,7 @@
 #include "sim/scene_toml.hpp"
 #include "sim/species.hpp"
 #include "sim/stability.hpp"
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 namespace rootdem {
 

@@ -1,4 +1,4 @@
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 #include <unistd.h>
 
@@ -28,12 +28,4 @@ std::uint64_t state_hash(const World& world) {
   for (const auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.w}) h = fnv1a64(v->data(), v->size() * sizeof(double), h);
   return h;
 }
-
-std::filesystem::path temp_dir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("rootdem-test-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
 }  // namespace rootdem::test

@@ -6,6 +6,7 @@
 
 #include "sim/scene.hpp"
 #include "sim/world.hpp"
+#include "tests/support/temp_dir.hpp"  // temp_dir(), which most users of these worlds want
 
 namespace rootdem::test {
 
@@ -15,7 +16,5 @@ SceneDef empty_scene();
 std::filesystem::path tiny_scene_path();
 // FNV-1a of the positions, velocities and spins of every element (bit patterns).
 std::uint64_t state_hash(const World& world);
-// A fresh temporary directory for one test.
-std::filesystem::path temp_dir(const std::string& name);
 
 }  // namespace rootdem::test

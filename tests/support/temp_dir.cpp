@@ -1,11 +1,11 @@
-#include "tests/analysis/temp_dir.hpp"
+#include "tests/support/temp_dir.hpp"
 
 #include <atomic>
 #include <fstream>
 #include <iterator>
 #include <unistd.h>
 
-namespace rootdem::analysis::testing {
+namespace rootdem::test {
 
 namespace fs = std::filesystem;
 
@@ -22,6 +22,13 @@ TempDir::~TempDir() {
   fs::remove_all(path_, ec);
 }
 
+fs::path temp_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("rootdem-test-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
 void write_bytes(const fs::path& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary);
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
@@ -32,4 +39,4 @@ std::string read_bytes(const fs::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-}  // namespace rootdem::analysis::testing
+}  // namespace rootdem::test

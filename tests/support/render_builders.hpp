@@ -1,12 +1,10 @@
 #pragma once
-// Small builders and measurements shared by the render tests.
-#include <cstdlib>
-#include <filesystem>
+// Small builders and measurements shared by the render tests (and the report tests that draw).
 #include <opencv2/core.hpp>
-#include <string>
-#include <unistd.h>
 
+#include "render/render_options.hpp"
 #include "sim/snapshot.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace rootdem::render::testing {
 
@@ -44,27 +42,13 @@ inline cv::Point2d centroid_px(const cv::Mat& mask) {
   return {sx / n, sy / n};
 }
 
-// A fresh empty folder under the system temp dir, removed with the object.
-class TempDir {
- public:
-  explicit TempDir(const std::string& tag) {
-    path_ = std::filesystem::temp_directory_path() /
-            ("rootdem_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter()++));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  const std::filesystem::path& path() const { return path_; }
+// Options at `scale_px_per_mm`, everything else at its default.
+inline RenderOptions at_scale(double scale_px_per_mm) {
+  RenderOptions o;
+  o.scale_px_per_mm = scale_px_per_mm;
+  return o;
+}
 
- private:
-  static int& counter() {
-    static int n = 0;
-    return n;
-  }
-  std::filesystem::path path_;
-};
+using rootdem::test::TempDir;
 
 }  // namespace rootdem::render::testing
