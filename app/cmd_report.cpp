@@ -35,7 +35,6 @@ void add_report_command(CLI::App& app) {
   cmd->add_flag("!--no-figures", o->figures, "Write the figures' data but draw no figure")->group("");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines");
   cmd->callback([o] {
-    remove_stale_temps(o->out, true);  // what a killed report left half-written
     const ReportOutcome r = run_report(*o);
     std::printf("report: %s\n", (o->out / "report.html").string().c_str());
     // The summary says which of "all evaluated checks passed", "failed", "inconclusive" and

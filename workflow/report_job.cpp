@@ -238,84 +238,22 @@ ProbeOutcome penetrometer_study_outcome(std::vector<ProbePlan>& plans, double sp
   return po;
 }
 
-}  // namespace
+// One report in the making: what was asked, the plans, and what each stage adds.
+struct ReportCase {
+  Ensemble ensemble;
+  SceneDef scene;
+};
 
-ReportOutcome run_report(ReportOptions o) {
-  resolve_report_options(o);
-  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
-  std::vector<std::string> overrides = o.quick ? quick_overrides() : std::vector<std::string>{};
-  overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
-  CheckList checks(o.skip_checks);
-
-  // Plans first: a bad override is refused before anything is written.
-  struct Case {
-    Ensemble ensemble;
-    SceneDef scene;
-  };
-  std::vector<Case> cases;
-  for (const auto& [name, path, wanted] : {std::tuple{"uniform", o.scene_uniform, o.wants_uniform()},
-                                           std::tuple{"two_layer", o.scene_two_layer, o.wants_two_layer()}}) {
-    if (!wanted) continue;
-    std::vector<std::string> ov = overrides;
-    if (std::string(name) == "two_layer") ov.insert(ov.end(), o.two_layer_overrides.begin(), o.two_layer_overrides.end());
-    Ensemble e = plan_ensemble(name, path, o.seed_count(), ov, o.out);
-    const SceneDef scene = load_scene(e.scene, e.plan.assignments(e.plan.runs.front()));
-    cases.push_back({std::move(e), scene});
-  }
-  const SceneDef uniform_scene = load_scene(o.scene_uniform, [&] {
-    std::vector<SceneOverride> v;
-    for (const auto& s : overrides) v.push_back(parse_override(s));
-    return v;
-  }());
-  if (o.wants_penetrometer()) plan_probes(o, overrides, 700.0, 200.0);  // refuses a bad --probe-set now
-  const std::vector<fs::path> photos = o.photos.empty() ? std::vector<fs::path>{} : photo_files(o.photos);
-  if (!o.photos.empty() && photos.empty())
-    throw InputError("--photos: folder '" + o.photos + "' holds no .jpg, .png or .tif images, allowed a folder of root photographs");
-
-  const int stages = 4 + static_cast<int>(cases.size()) + (o.wants_penetrometer() ? 1 : 0) + (photos.empty() ? 0 : 1);
-  ReportProgress progress(o.quiet, stages);
-  fs::create_directories(o.out / "figures");
-  fs::create_directories(o.out / "data");
+struct ReportRun {
+  const ReportOptions& o;
+  std::vector<std::string> overrides;  // --quick's, then --set's
+  CheckList checks;
+  std::vector<ReportCase> cases;
+  SceneDef uniform_scene;
+  std::vector<fs::path> photos;
   json report;
-  report["generated_utc"] = utc_now();
-  report["quick"] = o.quick;
-  report["cases"] = o.cases;
-  report["seeds"] = o.seed_count();
-  report["overrides"] = overrides;
-
-  // 1. The scenes as `rootdem check` sees them (shown, not a check: simulate enforces it), and
-  //    the box counter on an exact Koch curve.
-  progress.begin("scenes and the box counter on a Koch curve");
-  for (const Case& c : cases) {
-    const StabilityReport st = scene_stability(c.scene);
-    report["scenes"][c.ensemble.name] = {{"path", c.ensemble.scene.string()}, {"fnv1a64", fnv_hex(c.ensemble.scene)},
-                                         {"dt_s", c.scene.numerics.dt_s}, {"critical_dt_s", st.critical_dt_s},
-                                         {"limiting_mode", describe_mode(st.limiting)}};
-  }
-  {
-    const an::BoxDimension koch = an::box_counting_dimension(an::koch_curve(kKochSizePx));
-    Check c = within("koch_curve_dimension", CheckKind::validation,
-                     "box-counting D of an exact Koch curve drawn at " + std::to_string(kKochSizePx) +
-                         " px against its true log 4 / log 3 = 1.2619: the counter used for every root, against an "
-                         "analytic reference (±0.02: the counter's measured error on exact fractals, analysis/README.md)",
-                     koch.has_estimate ? std::optional<double>(koch.fractal_dimension) : std::nullopt, an::kKochDimension, 0.02);
-    c.negative_control =
-        "ReportChecks.KochCheckFailsOnOtherCurves (a straight line, D = 1, and the Sierpinski gasket, D = 1.585, must fail)";
-    checks.add(std::move(c));
-    report["koch_curve"] = {{"size_px", kKochSizePx}, {"fractal_dimension", koch.fractal_dimension},
-                            {"ci95", {koch.ci95_low, koch.ci95_high}}, {"true_dimension", an::kKochDimension}};
-  }
-
-  // 2. The root ensembles, through the sweep runner (finished runs are reused).
-  for (Case& c : cases) {
-    progress.begin(c.ensemble.name + " ensemble: " + std::to_string(c.ensemble.runs.size()) + " runs of " +
-                   c.ensemble.scene.filename().string());
-    run_ensemble(c.ensemble, {o.jobs, o.bed_cache, o.quiet});
-  }
-
-  // 3. Every finished root measured from its final snapshot; calibrated quantities.
-  progress.begin("measuring the simulated roots");
   RendererPool pool;
+  // Filled by the measuring stage.
   std::vector<RootCase> root_cases;
   std::vector<FigureRun> figure_runs;
   std::vector<RootAdvance> uniform_advances;
@@ -323,93 +261,156 @@ ReportOutcome run_report(ReportOptions o) {
   json pipeline_rows = json::array();
   std::vector<double> pipeline_diffs;
   std::size_t pipeline_runs = 0, pipeline_missed = 0;
-  for (Case& c : cases) {
-    CaseOutcome m = measure_case(c.ensemble, c.scene, o.out, pool, report);
-    add_calibrated_checks(checks, c.ensemble.name, true, c.scene.calibration, c.ensemble.runs);
-    figure_runs.insert(figure_runs.end(), m.figures.begin(), m.figures.end());
-    pipeline_diffs.insert(pipeline_diffs.end(), m.pipeline_differences.begin(), m.pipeline_differences.end());
-    pipeline_runs += m.pipeline_runs;
-    pipeline_missed += m.pipeline_missed;
-    for (auto& row : m.pipeline_rows) pipeline_rows.push_back(row);
-    if (c.ensemble.name == "uniform") {
-      uniform_advances = m.advances;
-      uniform_runs = &c.ensemble;
-    }
-    root_cases.push_back(std::move(m.checks));
+  ProbeOutcome probes;
+
+  ReportRun(const ReportOptions& options, std::vector<std::string> all_overrides)
+      : o(options), overrides(std::move(all_overrides)), checks(options.skip_checks) {}
+  int stage_count() const {
+    return 4 + static_cast<int>(cases.size()) + (o.wants_penetrometer() ? 1 : 0) + (photos.empty() ? 0 : 1);
   }
-  {
-    const auto u = std::find_if(root_cases.begin(), root_cases.end(), [](const RootCase& c) { return c.name == "uniform"; });
-    const auto t = std::find_if(root_cases.begin(), root_cases.end(), [](const RootCase& c) { return c.name == "two_layer"; });
-    if (u != root_cases.end() && t != root_cases.end()) {
-      std::vector<FigureRun> uniform_figures;
-      for (const auto& f : figure_runs)
-        if (f.case_name == "uniform") uniform_figures.push_back(f);
-      const auto two = std::find_if(cases.begin(), cases.end(), [](const Case& c) { return c.ensemble.name == "two_layer"; });
-      attach_uniform_reference(*t, *u, uniform_figures, two->scene.root.initial_elements);
-    }
+};
+
+// Plans first: a bad override, probe or photo folder is refused before anything is written.
+void plan_report(ReportRun& r) {
+  const ReportOptions& o = r.o;
+  for (const auto& [name, path, wanted] : {std::tuple{"uniform", o.scene_uniform, o.wants_uniform()},
+                                           std::tuple{"two_layer", o.scene_two_layer, o.wants_two_layer()}}) {
+    if (!wanted) continue;
+    std::vector<std::string> ov = r.overrides;
+    if (std::string(name) == "two_layer") ov.insert(ov.end(), o.two_layer_overrides.begin(), o.two_layer_overrides.end());
+    Ensemble e = plan_ensemble(name, path, o.seed_count(), ov, o.out);
+    const SceneDef scene = load_scene(e.scene, e.plan.assignments(e.plan.runs.front()));
+    r.cases.push_back({std::move(e), scene});
+  }
+  std::vector<SceneOverride> parsed;
+  for (const auto& s : r.overrides) parsed.push_back(parse_override(s));
+  r.uniform_scene = load_scene(o.scene_uniform, parsed);
+  if (o.wants_penetrometer()) plan_probes(o, r.overrides, 700.0, 200.0);  // refuses a bad --probe-set now
+  r.photos = o.photos.empty() ? std::vector<fs::path>{} : photo_files(o.photos);
+  if (!o.photos.empty() && r.photos.empty())
+    throw InputError("--photos: folder '" + o.photos + "' holds no .jpg, .png or .tif images, allowed a folder of root photographs");
+}
+
+// 1. The scenes as `rootdem check` sees them (shown, not a check: simulate enforces it), and the
+//    box counter on an exact Koch curve.
+void check_scenes_and_counter(ReportRun& r) {
+  for (const ReportCase& c : r.cases) {
+    const StabilityReport st = scene_stability(c.scene);
+    r.report["scenes"][c.ensemble.name] = {{"path", c.ensemble.scene.string()}, {"fnv1a64", fnv_hex(c.ensemble.scene)},
+                                           {"dt_s", c.scene.numerics.dt_s}, {"critical_dt_s", st.critical_dt_s},
+                                           {"limiting_mode", describe_mode(st.limiting)}};
+  }
+  const an::BoxDimension koch = an::box_counting_dimension(an::koch_curve(kKochSizePx));
+  Check c = within("koch_curve_dimension", CheckKind::validation,
+                   "box-counting D of an exact Koch curve drawn at " + std::to_string(kKochSizePx) +
+                       " px against its true log 4 / log 3 = 1.2619: the counter used for every root, against an "
+                       "analytic reference (±0.02: the counter's measured error on exact fractals, analysis/README.md)",
+                   koch.has_estimate ? std::optional<double>(koch.fractal_dimension) : std::nullopt, an::kKochDimension, 0.02);
+  c.negative_control =
+      "ReportChecks.KochCheckFailsOnOtherCurves (a straight line, D = 1, and the Sierpinski gasket, D = 1.585, must fail)";
+  r.checks.add(std::move(c));
+  r.report["koch_curve"] = {{"size_px", kKochSizePx}, {"fractal_dimension", koch.fractal_dimension},
+                            {"ci95", {koch.ci95_low, koch.ci95_high}}, {"true_dimension", an::kKochDimension}};
+}
+
+// The two-layer case's meander reference is the uniform case's roots; a case not run is listed.
+void complete_root_cases(ReportRun& r) {
+  auto& rc = r.root_cases;
+  const auto u = std::find_if(rc.begin(), rc.end(), [](const RootCase& c) { return c.name == "uniform"; });
+  const auto t = std::find_if(rc.begin(), rc.end(), [](const RootCase& c) { return c.name == "two_layer"; });
+  if (u != rc.end() && t != rc.end()) {
+    std::vector<FigureRun> uniform_figures;
+    for (const auto& f : r.figure_runs)
+      if (f.case_name == "uniform") uniform_figures.push_back(f);
+    const auto two = std::find_if(r.cases.begin(), r.cases.end(), [](const ReportCase& c) { return c.ensemble.name == "two_layer"; });
+    attach_uniform_reference(*t, *u, uniform_figures, two->scene.root.initial_elements);
   }
   for (const char* name : {"uniform", "two_layer"})
-    if (std::none_of(root_cases.begin(), root_cases.end(), [&](const RootCase& c) { return c.name == name; })) {
+    if (std::none_of(rc.begin(), rc.end(), [&](const RootCase& c) { return c.name == name; })) {
       RootCase absent;
       absent.name = name;
       absent.requested = false;
       absent.layered = std::string(name) == "two_layer";
-      root_cases.push_back(absent);
+      rc.push_back(absent);
     }
-  add_root_checks(checks, root_cases);
+}
 
-  // 4. The penetrometer study in the uniform scene's beds.
-  ProbeOutcome probes;
+// 3. Every finished root measured from its final snapshot; calibrated quantities.
+void measure_roots(ReportRun& r) {
+  for (ReportCase& c : r.cases) {
+    CaseOutcome m = measure_case(c.ensemble, c.scene, r.o.out, r.pool, r.report);
+    add_calibrated_checks(r.checks, c.ensemble.name, true, c.scene.calibration, c.ensemble.runs);
+    r.figure_runs.insert(r.figure_runs.end(), m.figures.begin(), m.figures.end());
+    r.pipeline_diffs.insert(r.pipeline_diffs.end(), m.pipeline_differences.begin(), m.pipeline_differences.end());
+    r.pipeline_runs += m.pipeline_runs;
+    r.pipeline_missed += m.pipeline_missed;
+    for (auto& row : m.pipeline_rows) r.pipeline_rows.push_back(row);
+    if (c.ensemble.name == "uniform") {
+      r.uniform_advances = m.advances;
+      r.uniform_runs = &c.ensemble;
+    }
+    r.root_cases.push_back(std::move(m.checks));
+  }
+  complete_root_cases(r);
+  add_root_checks(r.checks, r.root_cases);
+}
+
+// 4. The penetrometer study in the uniform scene's beds, at the roots' own speed and a little
+//    deeper than the deepest root; the probes not run are listed as not requested.
+void run_penetrometer(ReportRun& r, ReportProgress& progress) {
+  const ReportOptions& o = r.o;
   if (o.wants_penetrometer()) {
-    const double speed = (uniform_runs ? mean_tip_speed_mm_s(uniform_runs->runs) : std::nullopt)
-                             .value_or(uniform_scene.penetrometer.speed_m_s * 1e3);
+    const double speed = (r.uniform_runs ? mean_tip_speed_mm_s(r.uniform_runs->runs) : std::nullopt)
+                             .value_or(r.uniform_scene.penetrometer.speed_m_s * 1e3);
     double deepest = 0;
-    for (const auto& a : uniform_advances) deepest = std::max(deepest, a.max_tip_depth_mm);
+    for (const auto& a : r.uniform_advances) deepest = std::max(deepest, a.max_tip_depth_mm);
     const double max_depth = deepest > 0 ? 10.0 * std::ceil((deepest + kProbeBeyondRoot_mm) / 10.0) : 200.0;
-    std::vector<ProbePlan> plans = plan_probes(o, overrides, speed, max_depth);
+    std::vector<ProbePlan> plans = plan_probes(o, r.overrides, speed, max_depth);
     progress.begin("penetrometer: " + std::to_string(plans.size()) + " probes × " + std::to_string(o.seed_count()) +
                    " beds at " + std::to_string(static_cast<int>(speed)) + " mm/s");
     for (ProbePlan& p : plans) run_ensemble(p.ensemble, {o.jobs, o.bed_cache, o.quiet});
-    probes = penetrometer_study_outcome(plans, speed, max_depth, uniform_scene, uniform_runs, uniform_advances, checks, report);
+    r.probes = penetrometer_study_outcome(plans, speed, max_depth, r.uniform_scene, r.uniform_runs, r.uniform_advances,
+                                          r.checks, r.report);
   }
-  if (!o.wants_penetrometer() || !o.probes.empty()) {
-    for (const ProbeVariant& v : penetrometer_study()) {
-      if (o.wants_penetrometer() && std::find(o.probes.begin(), o.probes.end(), v.name) != o.probes.end()) continue;
-      ProbeResult none;
-      none.variant = v;
-      checks.add(not_requested(probe_trend_check(none), o.wants_penetrometer() ? "probe not run (--probes)" : "penetrometer not run (--cases)"));
-    }
-    if (!checks.find("penetrometer_stall_depth_prediction"))
-      checks.add(not_requested(stall_prediction_check({}, 0, {}), o.wants_penetrometer() ? "root-like probe not run (--probes)"
+  if (o.wants_penetrometer() && o.probes.empty()) return;
+  const std::string why_probe = o.wants_penetrometer() ? "probe not run (--probes)" : "penetrometer not run (--cases)";
+  for (const ProbeVariant& v : penetrometer_study()) {
+    if (o.wants_penetrometer() && std::find(o.probes.begin(), o.probes.end(), v.name) != o.probes.end()) continue;
+    ProbeResult none;
+    none.variant = v;
+    r.checks.add(not_requested(probe_trend_check(none), why_probe));
+  }
+  if (!r.checks.find("penetrometer_stall_depth_prediction"))
+    r.checks.add(not_requested(stall_prediction_check({}, 0, {}), o.wants_penetrometer() ? "root-like probe not run (--probes)"
                                                                                          : "penetrometer not run (--cases)"));
-  }
+}
 
-  // 5. Consistency: the photo pipeline against the exact mask on every finished root's frame.
-  {
-    Check c = ci_within("photo_pipeline_vs_mask_dimension", CheckKind::consistency,
-                        "D through the photo pipeline on each finished root's photo-like frame minus D of its exact "
-                        "mask at the frame's scale; the 95 % CI of the mean difference (the pipelines' bias) must lie "
-                        "within ±0.02 (the box counter's own error on exact curves); a frame where the photo "
-                        "pipeline finds no root fails it",
-                        mean_ci(pipeline_diffs), 0.0, 0.02);
-    c.negative_control =
-        "ReportChecks.PhotoPipelineCheckFailsOnAnotherRootsMask (each root's frame against another root's mask must fail)";
-    c.details = {{"runs", pipeline_rows}, {"photo_pipeline_found_no_root", pipeline_missed}};
-    if (pipeline_missed > 0) {
-      c.skip = SkipKind::none;  // evaluated and failed: a root the pipeline cannot find
-      c.skip_reason.clear();
-      c.value = std::nullopt;
-      c.ci95 = std::nullopt;
-    }
-    if (pipeline_runs == 0) c = not_requested(std::move(c), "no root case run");
-    report["photo_pipeline_vs_mask"] = {{"runs", pipeline_rows}, {"differences", stats(pipeline_diffs)},
-                                        {"photo_pipeline_found_no_root", pipeline_missed}};
-    checks.add(std::move(c));
+// 5. Consistency: the photo pipeline against the exact mask on every finished root's frame.
+void check_photo_pipeline(ReportRun& r) {
+  Check c = ci_within("photo_pipeline_vs_mask_dimension", CheckKind::consistency,
+                      "D through the photo pipeline on each finished root's photo-like frame minus D of its exact "
+                      "mask at the frame's scale; the 95 % CI of the mean difference (the pipelines' bias) must lie "
+                      "within ±0.02 (the box counter's own error on exact curves); a frame where the photo "
+                      "pipeline finds no root fails it",
+                      mean_ci(r.pipeline_diffs), 0.0, 0.02);
+  c.negative_control =
+      "ReportChecks.PhotoPipelineCheckFailsOnAnotherRootsMask (each root's frame against another root's mask must fail)";
+  c.details = {{"runs", r.pipeline_rows}, {"photo_pipeline_found_no_root", r.pipeline_missed}};
+  if (r.pipeline_missed > 0) {
+    c.skip = SkipKind::none;  // evaluated and failed: a root the pipeline cannot find
+    c.skip_reason.clear();
+    c.value = std::nullopt;
+    c.ci95 = std::nullopt;
   }
+  if (r.pipeline_runs == 0) c = not_requested(std::move(c), "no root case run");
+  r.report["photo_pipeline_vs_mask"] = {{"runs", r.pipeline_rows}, {"differences", stats(r.pipeline_diffs)},
+                                        {"photo_pipeline_found_no_root", r.pipeline_missed}};
+  r.checks.add(std::move(c));
+}
 
-  // 6. Photographs, through the same analysis; the D table with the paper's values beside ours.
-  json photo_rows = json::array();
-  json dimension_table = json::array();
+// The D table's simulated rows, with the paper's values beside ours.
+json simulated_dimension_rows(const json& report) {
+  json table = json::array();
   for (const char* name : {"uniform", "two_layer"}) {
     if (!report.contains("ensembles") || !report["ensembles"].contains(name)) continue;
     const json& st = report["ensembles"][name]["stats"];
@@ -418,7 +419,7 @@ ReportOutcome run_report(ReportOptions o) {
       r["what"] = what;
       r["source"] = "simulation";
       r["paper"] = paper ? json(*paper) : json(nullptr);
-      dimension_table.push_back(r);
+      table.push_back(r);
     };
     if (std::string(name) == "uniform") {
       row("uniform soil, whole root", st["fractal_dimension"], kPaperUniformD);
@@ -430,15 +431,22 @@ ReportOutcome run_report(ReportOptions o) {
     row(std::string(name) + ": straight counterpart (same length, same pipeline)", st["straight_counterpart_dimension"], std::nullopt);
     row(std::string(name) + ": root minus straight counterpart, paired", st["dimension_minus_line"], std::nullopt);
   }
+  return table;
+}
+
+// 6. Photographs, through the same analysis; the D table.
+void analyse_photos(ReportRun& r, ReportProgress& progress) {
+  json photo_rows = json::array();
+  json dimension_table = simulated_dimension_rows(r.report);
   dimension_table.push_back(dimension_row("soybean experiment (paper)", "paper", {}, kPaperExperimentD));
-  if (!photos.empty()) {
-    progress.begin("analysing " + std::to_string(photos.size()) + " photographs");
-    fs::create_directories(o.out / "photos");
-    for (const fs::path& p : photos) {
+  if (!r.photos.empty()) {
+    progress.begin("analysing " + std::to_string(r.photos.size()) + " photographs");
+    fs::create_directories(r.o.out / "photos");
+    for (const fs::path& p : r.photos) {
       std::optional<fs::path> trace;
       if (fs::path t = fs::path(p).replace_extension(".rsml"); fs::is_regular_file(t)) trace = t;
       const an::Analysis a = an::analyze_image(p, an::AnalysisOptions{}, trace);
-      an::write_measurement_json(o.out / "photos" / (p.stem().string() + ".json"), a.measurement);
+      an::write_measurement_json(r.o.out / "photos" / (p.stem().string() + ".json"), a.measurement);
       json row = measurement_summary(a.measurement);
       row["image"] = p.filename().string();
       if (a.measurement.trace && a.measurement.trace->box.has_estimate)
@@ -451,85 +459,131 @@ ReportOutcome run_report(ReportOptions o) {
       dimension_table.push_back(t);
     }
   }
-  report["photos"] = photo_rows;
-  report["dimension_table"] = dimension_table;
+  r.report["photos"] = photo_rows;
+  r.report["dimension_table"] = dimension_table;
+}
 
-  // 7. Figures, drawn by matplotlib from the data written beside them.
-  progress.begin(o.figures ? "drawing the figures" : "figures left out (--no-figures)");
-  json figures = json::array();
-  if (o.figures) {
-    figures = write_report_figures(figure_runs, o.out);
-    if (o.wants_penetrometer()) {
-      // Beside Fig. 10 (the cap reaction), which it is the reference for.
-      json with = json::array();
-      bool placed = false;
-      const json pf = write_penetrometer_figure(probes.figure_data, figure_runs, o.out);
-      for (const auto& f : figures) {
-        with.push_back(f);
-        if (f.value("file", "") == "figures/fig10_cap_reaction.png")
-          for (const auto& p : pf) with.push_back(p), placed = true;
-      }
-      if (!placed)
-        for (const auto& p : pf) with.push_back(p);
-      figures = with;
-    }
-    // Force chains at the tip and the cap's chain load, from the first uniform run (workflow/force_figures.hpp).
-    if (const auto u = std::find_if(figure_runs.begin(), figure_runs.end(), [](const FigureRun& r) { return r.case_name == "uniform"; });
-        u != figure_runs.end())
-      for (auto& f : write_force_figures(u->dir, "uniform soil, seed " + std::to_string(u->seed), o.out)) figures.push_back(f);
-    if (!photos.empty()) {
-      const auto it = std::find_if(figure_runs.begin(), figure_runs.end(), [](const FigureRun& r) { return r.case_name == "uniform"; });
-      const FigureRun* run = it != figure_runs.end() ? &*it : figure_runs.empty() ? nullptr : &figure_runs.front();
-      if (run) {
-        const fs::path photo = comparison_photo(photos);
-        report["side_by_side"] = write_side_by_side(run->dir, photo, o.out / "figures", "side_by_side", pool);
-        figures.push_back({{"file", "figures/side_by_side.png"},
-                           {"caption", "Simulated root (" + run->case_name + ", seed " + std::to_string(run->seed) +
-                                           ", final frame through the photo pipeline) beside the photograph " +
-                                           photo.filename().string() + ": skeleton overlays, D ± 95 % CI and length."}});
-      }
-    }
+// The penetrometer's figure goes beside Fig. 10 (the cap reaction), which it is the reference for.
+json with_penetrometer_figure(const json& figures, const json& penetrometer_figures) {
+  json with = json::array();
+  bool placed = false;
+  for (const auto& f : figures) {
+    with.push_back(f);
+    if (f.value("file", "") == "figures/fig10_cap_reaction.png")
+      for (const auto& p : penetrometer_figures) with.push_back(p), placed = true;
   }
-  report["figures"] = figures;
+  if (!placed)
+    for (const auto& p : penetrometer_figures) with.push_back(p);
+  return with;
+}
 
-  // 8. Studies written by `rootdem study`, embedded as found; the files.
-  progress.begin("writing report.json and report.html");
+// 7. Figures, drawn by matplotlib from the data written beside them.
+json draw_figures(ReportRun& r) {
+  const auto& runs = r.figure_runs;
+  json figures = write_report_figures(runs, r.o.out);
+  if (r.o.wants_penetrometer())
+    figures = with_penetrometer_figure(figures, write_penetrometer_figure(r.probes.figure_data, runs, r.o.out));
+  // Force chains at the tip and the cap's chain load, from the first uniform run (workflow/force_figures.hpp).
+  const auto u = std::find_if(runs.begin(), runs.end(), [](const FigureRun& f) { return f.case_name == "uniform"; });
+  if (u != runs.end())
+    for (auto& f : write_force_figures(u->dir, "uniform soil, seed " + std::to_string(u->seed), r.o.out)) figures.push_back(f);
+  const FigureRun* run = u != runs.end() ? &*u : runs.empty() ? nullptr : &runs.front();
+  if (!r.photos.empty() && run) {
+    const fs::path photo = comparison_photo(r.photos);
+    r.report["side_by_side"] = write_side_by_side(run->dir, photo, r.o.out / "figures", "side_by_side", r.pool);
+    figures.push_back({{"file", "figures/side_by_side.png"},
+                       {"caption", "Simulated root (" + run->case_name + ", seed " + std::to_string(run->seed) +
+                                       ", final frame through the photo pipeline) beside the photograph " +
+                                       photo.filename().string() + ": skeleton overlays, D ± 95 % CI and length."}});
+  }
+  return figures;
+}
+
+// 8. Studies written by `rootdem study`, embedded as found; the verdict; the files.
+ReportVerdict write_report_files(ReportRun& r, ReportProgress& progress) {
+  const ReportOptions& o = r.o;
+  json& report = r.report;
   if (!o.studies.empty()) report["studies"] = gather_studies(o.studies, o.out);
-  const ReportVerdict verdict = checks.verdict();
-  report["checks"] = checks.to_json();
-  report["checks_passed"] = checks.passed();
-  report["checks_failed"] = checks.failed();
-  report["checks_skipped"] = checks.skipped();
-  report["checks_inconclusive"] = checks.inconclusive();
-  report["checks_evaluated"] = checks.evaluated();
-  report["calibrated_shown"] = checks.calibrated();
+  const ReportVerdict verdict = r.checks.verdict();
+  report["checks"] = r.checks.to_json();
+  report["checks_passed"] = r.checks.passed();
+  report["checks_failed"] = r.checks.failed();
+  report["checks_skipped"] = r.checks.skipped();
+  report["checks_inconclusive"] = r.checks.inconclusive();
+  report["checks_evaluated"] = r.checks.evaluated();
+  report["calibrated_shown"] = r.checks.calibrated();
   report["verdict"] = to_string(verdict);
-  report["summary"] = checks.summary_line();
+  report["summary"] = r.checks.summary_line();
   report["exit_status"] = exit_status(verdict);
   report["stages"] = progress.stage_times();
   report["total_wall_time_s"] = progress.elapsed_s();
-  report["provenance"] = report_provenance(pool.gl_description());
+  report["provenance"] = report_provenance(r.pool.gl_description());
   report["provenance"]["command"] = {{"quick", o.quick}, {"cases", o.cases}, {"seeds", o.seed_count()},
                                      {"photos", o.photos}, {"studies", o.studies}};
   write_file_atomic(o.out / "report.json", report.dump(2) + "\n");
   write_file_atomic(o.out / "report.html", report_html(report));
+  return verdict;
+}
+
+// One line per check on stderr: its outcome, kind, name and value (or why it was not evaluated).
+void print_checks(const CheckList& checks) {
+  for (const Check& c : checks.checks()) {
+    const auto p = c.passed();
+    const char* tag = c.skip == SkipKind::inconclusive ? "INCONC"
+                      : c.skipped()                    ? "skip"
+                      : c.kind == CheckKind::calibrated ? "calib"
+                      : *p                              ? "pass"
+                                                        : "FAIL";
+    std::string what;
+    if (c.skipped()) what = c.skip_reason;
+    else if (c.ci95) what = std::to_string(c.value.value_or(NAN)) + " [" + std::to_string((*c.ci95)[0]) + ", " + std::to_string((*c.ci95)[1]) + "]";
+    else what = c.value ? std::to_string(*c.value) : "not measured";
+    std::fprintf(stderr, "  %-6s %-12s %-48s %s\n", tag, to_string(c.kind), c.name.c_str(), what.c_str());
+  }
+}
+
+}  // namespace
+
+ReportOutcome run_report(ReportOptions o) {
+  resolve_report_options(o);
+  remove_stale_temps(o.out, true);  // what a killed report left half-written
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
+  std::vector<std::string> overrides = o.quick ? quick_overrides() : std::vector<std::string>{};
+  overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
+  ReportRun r(o, std::move(overrides));
+  plan_report(r);
+
+  ReportProgress progress(o.quiet, r.stage_count());
+  fs::create_directories(o.out / "figures");
+  fs::create_directories(o.out / "data");
+  r.report["generated_utc"] = utc_now();
+  r.report["quick"] = o.quick;
+  r.report["cases"] = o.cases;
+  r.report["seeds"] = o.seed_count();
+  r.report["overrides"] = r.overrides;
+
+  progress.begin("scenes and the box counter on a Koch curve");
+  check_scenes_and_counter(r);
+  // 2. The root ensembles, through the sweep runner (finished runs are reused).
+  for (ReportCase& c : r.cases) {
+    progress.begin(c.ensemble.name + " ensemble: " + std::to_string(c.ensemble.runs.size()) + " runs of " +
+                   c.ensemble.scene.filename().string());
+    run_ensemble(c.ensemble, {o.jobs, o.bed_cache, o.quiet});
+  }
+  progress.begin("measuring the simulated roots");
+  measure_roots(r);
+  run_penetrometer(r, progress);
+  check_photo_pipeline(r);
+  analyse_photos(r, progress);
+  progress.begin(o.figures ? "drawing the figures" : "figures left out (--no-figures)");
+  r.report["figures"] = o.figures ? draw_figures(r) : json::array();
+  progress.begin("writing report.json and report.html");
+  const ReportVerdict verdict = write_report_files(r, progress);
   if (!o.quiet) {
-    for (const Check& c : checks.checks()) {
-      const auto p = c.passed();
-      const char* tag = c.skip == SkipKind::inconclusive ? "INCONC"
-                        : c.skipped()                    ? "skip"
-                        : c.kind == CheckKind::calibrated ? "calib"
-                        : *p                              ? "pass"
-                                                          : "FAIL";
-      std::string what;
-      if (c.skipped()) what = c.skip_reason;
-      else if (c.ci95) what = std::to_string(c.value.value_or(NAN)) + " [" + std::to_string((*c.ci95)[0]) + ", " + std::to_string((*c.ci95)[1]) + "]";
-      else what = c.value ? std::to_string(*c.value) : "not measured";
-      std::fprintf(stderr, "  %-6s %-12s %-48s %s\n", tag, to_string(c.kind), c.name.c_str(), what.c_str());
-    }
+    print_checks(r.checks);
     std::fprintf(stderr, "[report] %.0f s\n", progress.elapsed_s());
   }
-  return {verdict, checks.summary_line()};
+  return {verdict, r.checks.summary_line()};
 }
 
 }  // namespace rootdem::workflow

@@ -168,20 +168,54 @@ std::string fmt(double v) {
   return b;
 }
 
-}  // namespace
+// One degraded photograph of a pattern through the photo pipeline, against the clean one's D and
+// skeleton length; the first failing stage named.
+Case degraded_case(const Pattern& p, const cv::Mat& photo, const analysis::AnalysisOptions& opt, const std::string& name,
+                   std::size_t k, double level, double d0, double len0) {
+  const analysis::Degradation deg{name, level};
+  const cv::Mat img = analysis::apply_degradation(photo, deg, 1000 + k);
+  const double scale = analysis::degradation_scale(deg);
+  cv::Mat truth = p.truth;
+  if (scale != 1.0) {
+    truth = analysis::downscale(p.truth, scale);
+    cv::threshold(truth, truth, 127, 255, cv::THRESH_BINARY);
+  }
+  const auto ta = std::chrono::steady_clock::now();
+  Case c{p.name, name, static_cast<int>(k) + 1, level};
+  try {
+    analysis::AnalysisOptions o = opt;
+    o.segmentation.max_root_width_px = std::max(1.0, 1.5 * p.width_px * scale);
+    const analysis::Analysis a = analysis::analyze_pixels(img, o);
+    const auto& m = a.measurement;
+    c.estimate = m.box.has_estimate;
+    c.status = m.status;
+    c.d = m.box.fractal_dimension;
+    c.delta_d = c.estimate ? c.d - d0 : 0.0;
+    c.ci_half = 0.5 * (m.box.ci95_high - m.box.ci95_low);
+    c.r2 = m.box.r_squared;
+    c.seg_iou = iou(a.images.mask, truth);
+    c.length_ratio = len0 > 0 ? m.length_px / scale / len0 : 0.0;
+  } catch (const std::exception& e) {
+    c.status = std::string("unreliable: ") + e.what();
+  }
+  c.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - ta).count();
+  c.failed_stage = c.seg_iou < kMinSegmentationIoU                    ? "segmentation"
+                   : std::abs(c.length_ratio - 1) > kMaxLengthError ? "thinning"
+                   : c.wrong()                                        ? "box counting"
+                                                                      : "none";
+  return c;
+}
 
-nlohmann::json run_degradation_study(const fs::path& out, bool quick) {
-  const auto t0 = std::chrono::steady_clock::now();
+// Every pattern clean (its photograph written beside the study), then under every degradation.
+std::vector<Case> degrade_patterns(const fs::path& out, bool quick, nlohmann::json& clean_j) {
   analysis::AnalysisOptions opt;  // the photo pipeline with its shipped defaults
   opt.input = analysis::InputKind::photo;
   std::vector<Case> cases;
-  nlohmann::json clean_j = nlohmann::json::array();
   for (const Pattern& p : patterns(quick)) {
     const cv::Mat photo = p.photo.empty() ? as_photo(p.truth) : p.photo;
     // The user states the widest root (--max-root-width), in the image's own pixels.
     opt.segmentation.max_root_width_px = 1.5 * p.width_px;
     const analysis::Analysis clean = analysis::analyze_pixels(photo, opt);
-    // The clean photograph of each pattern, for the report and for eyeballing the study's input.
     write_via_temp(out / ("degradation_" + p.name + "_clean.png"),
                    [&](const fs::path& tmp) { cv::imwrite(tmp.string() + ".png", photo), fs::rename(tmp.string() + ".png", tmp); });
     const double d0 = clean.measurement.box.fractal_dimension;
@@ -194,43 +228,13 @@ nlohmann::json run_degradation_study(const fs::path& out, bool quick) {
     std::fprintf(stderr, "[degradation] %s: clean D = %.4f (%s)\n", p.name.c_str(), d0, clean.measurement.status.c_str());
     for (const auto& name : analysis::degradation_names()) {
       const auto lv = levels(name, quick);
-      for (std::size_t k = 0; k < lv.size(); ++k) {
-        const analysis::Degradation deg{name, lv[k]};
-        const cv::Mat img = analysis::apply_degradation(photo, deg, 1000 + k);
-        const double scale = analysis::degradation_scale(deg);
-        cv::Mat truth = p.truth;
-        if (scale != 1.0) {
-          truth = analysis::downscale(p.truth, scale);
-          cv::threshold(truth, truth, 127, 255, cv::THRESH_BINARY);
-        }
-        const auto ta = std::chrono::steady_clock::now();
-        Case c{p.name, name, static_cast<int>(k) + 1, lv[k]};
-        try {
-          analysis::AnalysisOptions o = opt;
-          o.segmentation.max_root_width_px = std::max(1.0, 1.5 * p.width_px * scale);
-          const analysis::Analysis a = analysis::analyze_pixels(img, o);
-          const auto& m = a.measurement;
-          c.estimate = m.box.has_estimate;
-          c.status = m.status;
-          c.d = m.box.fractal_dimension;
-          c.delta_d = c.estimate ? c.d - d0 : 0.0;
-          c.ci_half = 0.5 * (m.box.ci95_high - m.box.ci95_low);
-          c.r2 = m.box.r_squared;
-          c.seg_iou = iou(a.images.mask, truth);
-          c.length_ratio = len0 > 0 ? m.length_px / scale / len0 : 0.0;
-        } catch (const std::exception& e) {
-          c.status = std::string("unreliable: ") + e.what();
-        }
-        c.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - ta).count();
-        c.failed_stage = c.seg_iou < kMinSegmentationIoU                    ? "segmentation"
-                         : std::abs(c.length_ratio - 1) > kMaxLengthError ? "thinning"
-                         : c.wrong()                                        ? "box counting"
-                                                                            : "none";
-        cases.push_back(c);
-      }
+      for (std::size_t k = 0; k < lv.size(); ++k) cases.push_back(degraded_case(p, photo, opt, name, k, lv[k], d0, len0));
     }
   }
+  return cases;
+}
 
+void write_cases_csv(const std::vector<Case>& cases, const fs::path& file) {
   std::ostringstream csv;
   csv << "pattern,degradation,severity,level,status_ok,has_estimate,fractal_dimension,delta_d,ci95_half_width,"
          "r_squared,segmentation_iou,length_ratio,failed_stage,analysis_ms,status\n";
@@ -243,13 +247,17 @@ nlohmann::json run_degradation_study(const fs::path& out, bool quick) {
         << fmt(c.r2) << ',' << fmt(c.seg_iou) << ',' << fmt(c.length_ratio) << ',' << c.failed_stage << ','
         << fmt(c.ms) << ",\"" << st << "\"\n";
   }
-  write_file_atomic(out / "degradation.csv", csv.str());
-  run_plot_script("study_degradation.py", {(out / "degradation.csv").string(), (out / "analysis_degradation_dimension_error.png").string(),
-                                            (out / "analysis_degradation_stages.png").string()});
+  write_file_atomic(file, csv.str());
+}
 
-  // Per pattern and degradation: the mildest level at which D is wrong, the mildest flagged one.
+struct SeriesSummary {
   nlohmann::json series = nlohmann::json::array(), silent = nlohmann::json::array();
   int in_time = 0, total = 0, silent_cases = 0;
+};
+
+// Per pattern and degradation: the mildest level at which D is wrong, the mildest flagged one.
+SeriesSummary summarise_series(const std::vector<Case>& cases) {
+  SeriesSummary s;
   for (std::size_t i = 0; i < cases.size();) {
     std::size_t j = i;
     while (j < cases.size() && cases[j].pattern == cases[i].pattern && cases[j].degradation == cases[i].degradation) ++j;
@@ -260,43 +268,30 @@ nlohmann::json run_degradation_study(const fs::path& out, bool quick) {
       if (!first_flag && cases[k].unreliable()) first_flag = cases[k].severity;
       if (first_stage == "none" && cases[k].failed_stage != "none") first_stage = cases[k].failed_stage;
       if (!cases[k].unreliable() && cases[k].wrong()) {
-        ++silent_cases;
-        silent.push_back({{"pattern", cases[k].pattern}, {"degradation", cases[k].degradation},
-                          {"level", cases[k].level}, {"delta_d", cases[k].delta_d}});
+        ++s.silent_cases;
+        s.silent.push_back({{"pattern", cases[k].pattern}, {"degradation", cases[k].degradation},
+                            {"level", cases[k].level}, {"delta_d", cases[k].delta_d}});
       }
     }
     const bool ok = first_wrong == 0 || (first_flag != 0 && first_flag <= first_wrong);
-    in_time += ok;
-    ++total;
+    s.in_time += ok;
+    ++s.total;
     auto level_at = [&](int sev) { return sev ? nlohmann::json(cases[i + static_cast<std::size_t>(sev - 1)].level) : nlohmann::json(nullptr); };
-    series.push_back({{"pattern", cases[i].pattern},
-                      {"degradation", cases[i].degradation},
-                      {"first_level_delta_d_over_0_05", level_at(first_wrong)},
-                      {"first_level_flagged_unreliable", level_at(first_flag)},
-                      {"first_failing_stage", first_stage},
-                      {"flagged_before_error", ok}});
+    s.series.push_back({{"pattern", cases[i].pattern},
+                        {"degradation", cases[i].degradation},
+                        {"first_level_delta_d_over_0_05", level_at(first_wrong)},
+                        {"first_level_flagged_unreliable", level_at(first_flag)},
+                        {"first_failing_stage", first_stage},
+                        {"flagged_before_error", ok}});
     i = j;
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  nlohmann::json j;
-  j["base_photo"] = {{"background_grey", kBackgroundGrey}, {"root_grey", kRootGrey},
-                     {"optics_blur_px", kOpticsBlurPx}, {"sensor_noise_grey", kSensorNoiseGrey}};
-  j["thresholds"] = {{"max_abs_delta_d", kMaxDeltaD},
-                     {"min_segmentation_iou", kMinSegmentationIoU},
-                     {"max_length_error", kMaxLengthError}};
-  j["clean"] = clean_j;
-  j["series"] = series;
-  j["silent_failures"] = silent;
-  j["flagged_before_error"] = in_time;
-  j["series_count"] = total;
-  j["cases"] = cases.size();
-  j["wall_time_s"] = wall;
-  j["headline"] = nlohmann::json::array(
-      {{{"label", "analysis: status flags 'unreliable' before |ΔD| > 0.05"}, {"value", std::to_string(in_time) + "/" + std::to_string(total) + " series"}},
-       {{"label", "analysis: silent failures (status ok, |ΔD| > 0.05)"}, {"value", silent_cases}}});
-  // Where the rendered root (the simulator's own output, as a mask-like photo and as the photo view
-  // among grains) first fails, per degradation: the mildest level at which a stage fails or D is
-  // off by more than 0.05.
+  return s;
+}
+
+// Where the rendered root (the simulator's own output, as a mask-like photo and as the photo view
+// among grains) first fails, per degradation: the mildest level at which a stage fails or D is off
+// by more than 0.05. Each is also appended to `headline`.
+nlohmann::json rendered_root_limits(const std::vector<Case>& cases, nlohmann::json& headline) {
   nlohmann::json limits = nlohmann::json::object();
   for (const char* pattern : {"rendered_root", "rendered_photo"}) {
     for (const auto& name : analysis::degradation_names()) {
@@ -308,12 +303,42 @@ nlohmann::json run_degradation_study(const fs::path& out, bool quick) {
           break;
         }
       limits[pattern][name] = text;
-      j["headline"].push_back({{"label", std::string(pattern) + " fails at " + name + " level"}, {"value", text}});
+      headline.push_back({{"label", std::string(pattern) + " fails at " + name + " level"}, {"value", text}});
     }
   }
-  j["rendered_root_failure_levels"] = limits;
+  return limits;
+}
+
+}  // namespace
+
+nlohmann::json run_degradation_study(const fs::path& out, bool quick) {
+  const auto t0 = std::chrono::steady_clock::now();
+  nlohmann::json clean_j = nlohmann::json::array();
+  const std::vector<Case> cases = degrade_patterns(out, quick, clean_j);
+  write_cases_csv(cases, out / "degradation.csv");
+  run_plot_script("study_degradation.py", {(out / "degradation.csv").string(), (out / "analysis_degradation_dimension_error.png").string(),
+                                            (out / "analysis_degradation_stages.png").string()});
+  const SeriesSummary s = summarise_series(cases);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::json j;
+  j["base_photo"] = {{"background_grey", kBackgroundGrey}, {"root_grey", kRootGrey},
+                     {"optics_blur_px", kOpticsBlurPx}, {"sensor_noise_grey", kSensorNoiseGrey}};
+  j["thresholds"] = {{"max_abs_delta_d", kMaxDeltaD},
+                     {"min_segmentation_iou", kMinSegmentationIoU},
+                     {"max_length_error", kMaxLengthError}};
+  j["clean"] = clean_j;
+  j["series"] = s.series;
+  j["silent_failures"] = s.silent;
+  j["flagged_before_error"] = s.in_time;
+  j["series_count"] = s.total;
+  j["cases"] = cases.size();
+  j["wall_time_s"] = wall;
+  j["headline"] = nlohmann::json::array(
+      {{{"label", "analysis: status flags 'unreliable' before |ΔD| > 0.05"}, {"value", std::to_string(s.in_time) + "/" + std::to_string(s.total) + " series"}},
+       {{"label", "analysis: silent failures (status ok, |ΔD| > 0.05)"}, {"value", s.silent_cases}}});
+  j["rendered_root_failure_levels"] = rendered_root_limits(cases, j["headline"]);
   std::fprintf(stderr, "[degradation] %zu cases, flagged in time %d/%d, silent failures %d (%.0f s)\n", cases.size(),
-               in_time, total, silent_cases, wall);
+               s.in_time, s.total, s.silent_cases, wall);
   return j;
 }
 

@@ -314,6 +314,133 @@ nlohmann::json front_summary(std::vector<Point>& pts, const std::string& group) 
   return j;
 }
 
+// One configuration's sweep (finished runs reused), its runs read back.
+std::vector<RunResult> run_configuration(const SimConfig& c, const fs::path& scene, const Scale& sc, const StudyOptions& o,
+                                         std::size_t& reused) {
+  const fs::path file = o.out / "sweeps" / (c.name + ".toml");
+  std::map<std::string, std::string> overrides;
+  for (const auto& [key, value] : sc.base) overrides[key] = value;
+  for (const auto& [key, value] : c.set) overrides[key] = value;  // the configuration's own win
+  write_sweep_file(file, {"speed-accuracy study, configuration \"" + c.name + "\": the paper's uniform scene at reduced size",
+                          c.name, scene, sc.seeds, overrides});
+  const SweepPlan plan = load_sweep(file);
+  SweepOptions so;
+  so.out = o.out / "runs" / c.name;
+  // One run at a time with every core, as a user runs one scene: wall times are comparable.
+  so.jobs = 1;
+  so.threads_per_job = 0;
+  so.render = false;
+  so.bed_cache_dir = o.bed_cache_dir;
+  so.quiet = true;
+  const auto ts = Clock::now();
+  const SweepOutcome out = run_sweep(plan, so);
+  reused += out.skipped;
+  std::vector<RunResult> rr;
+  for (const auto& run : plan.runs) rr.push_back(read_run(so.out / "runs" / run.id));
+  std::fprintf(stderr, "[speed-accuracy] %-22s %zu/%zu runs ok (%.0f s)\n", c.name.c_str(), out.done, out.total,
+               std::chrono::duration<double>(Clock::now() - ts).count());
+  return rr;
+}
+
+// A simulation configuration's cost and its error relative to the reference ensemble.
+Point simulation_point(const SimConfig& c, const std::vector<RunResult>& runs, const std::vector<RunResult>& ref) {
+  Point p{"simulation", c.name, c.knob, c.value};
+  p.is_default = c.is_default;
+  p.is_reference = c.is_reference;
+  std::vector<double> wall, work;
+  for (const auto& r : runs) {
+    ++p.runs;
+    if (r.ok) ++p.runs_ok, wall.push_back(r.growth_wall_s), work.push_back(r.work_element_steps);
+  }
+  p.work = median(work);
+  p.failed = p.runs_ok < 2;
+  // The median: on a shared machine a few runs are slowed by other jobs.
+  p.cost_s = median(wall);
+  p.error_se = 0;
+  for (int q = 0; q < 4; ++q) {
+    p.z[kQuantities[q]] = z_score(stats(column(runs, q)), stats(column(ref, q)));
+    p.error_se = std::max(p.error_se, p.z[kQuantities[q]]);
+  }
+  if (p.failed) p.error_se = std::numeric_limits<double>::infinity();
+  return p;
+}
+
+// The simulation's front with a load-independent cost: element-steps integrated during growth
+// (threads do not change it, so they are left out).
+nlohmann::json front_by_work(const std::vector<Point>& pts) {
+  std::vector<CostError> ce;
+  std::vector<std::string> names;
+  for (const auto& p : pts)
+    if (p.group == "simulation" && !p.failed && p.knob != "threads" && std::isfinite(p.work))
+      ce.push_back({p.work, p.error_se}), names.push_back(p.name);
+  const auto f = pareto_front(ce);
+  nlohmann::json fw = nlohmann::json::array();
+  for (std::size_t k = 0; k < f.size(); ++k)
+    if (f[k]) fw.push_back(names[k]);
+  return fw;
+}
+
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+// Every point as JSON, and as speed_accuracy.csv's rows into `csv`.
+nlohmann::json points_table(const std::vector<Point>& pts, std::ostringstream& csv) {
+  nlohmann::json arr = nlohmann::json::array();
+  csv << "group,name,knob,value,cost_s,work_element_steps,error_se,on_front,is_default,is_reference,failed,runs_ok,runs";
+  for (const char* q : kQuantities) csv << ",z_" << q;
+  csv << ",z_skeleton_length_mm\n";
+  for (const auto& p : pts) {
+    nlohmann::json j{{"group", p.group}, {"name", p.name}, {"knob", p.knob}, {"value", p.value}, {"cost_s", p.cost_s},
+                     {"work_element_steps", finite_or_null(p.work)}, {"error_se", finite_or_null(p.error_se)},
+                     {"on_front", p.z.count("on_front") && p.z.at("on_front") > 0}, {"is_default", p.is_default},
+                     {"is_reference", p.is_reference}, {"failed", p.failed}, {"runs_ok", p.runs_ok}, {"runs", p.runs}};
+    std::string value = p.value;
+    std::replace(value.begin(), value.end(), ',', ';');
+    csv << p.group << ',' << p.name << ',' << p.knob << ',' << value << ',' << num(p.cost_s) << ','
+        << (std::isfinite(p.work) ? num(p.work) : "") << ','
+        << (std::isfinite(p.error_se) ? num(p.error_se) : "inf") << ',' << (j["on_front"].get<bool>() ? 1 : 0) << ','
+        << p.is_default << ',' << p.is_reference << ',' << p.failed << ',' << p.runs_ok << ',' << p.runs;
+    for (const char* q : {"tip_depth_mm", "root_length_mm", "fractal_dimension", "cap_reaction_N", "skeleton_length_mm"}) {
+      csv << ',';
+      if (p.z.count(q)) {
+        csv << (std::isfinite(p.z.at(q)) ? num(p.z.at(q)) : "inf");
+        j["z_" + std::string(q)] = finite_or_null(p.z.at(q));
+      }
+    }
+    csv << '\n';
+    arr.push_back(j);
+  }
+  return arr;
+}
+
+std::string describe_default(const nlohmann::json& group) {
+  if (!group.contains("default")) return "default missing";
+  const auto& d = group["default"];
+  char b[160];
+  std::snprintf(b, sizeof b, "%s (error %.2f SE, excess over front %.2f SE, cost ×%.2f of front)",
+                d["on_front"].get<bool>() ? "on the front" : "off the front", d["error_se"].get<double>(),
+                d["excess_error_se"].get<double>(), d["cost_ratio_to_front"].get<double>());
+  return b;
+}
+
+std::string joined(const nlohmann::json& names) {
+  std::string s;
+  for (const auto& x : names) s += (s.empty() ? "" : ", ") + x.get<std::string>();
+  return s;
+}
+
+nlohmann::json headline(const nlohmann::json& out, int seeds, double wall_s, std::size_t reused) {
+  return nlohmann::json::array(
+      {{{"label", "simulation defaults"}, {"value", describe_default(out["simulation"])}},
+       {{"label", "seed-noise floor of the simulation error (SE, 95 %)"}, {"value", std::round(100 * seed_noise_floor_se(4)) / 100}},
+       {{"label", "simulation Pareto front"}, {"value", joined(out["simulation"]["front"])}},
+       {{"label", "simulation Pareto front by work (element-steps)"}, {"value", joined(out["simulation"]["front_by_work"])}},
+       {{"label", "analysis defaults"}, {"value", describe_default(out["analysis"])}},
+       {{"label", "analysis Pareto front"}, {"value", joined(out["analysis"]["front"])}},
+       {{"label", "seeds per configuration"}, {"value", seeds}},
+       {{"label", "study wall time (s)"}, {"value", std::round(wall_s)}},
+       {{"label", "runs reused from an earlier invocation"}, {"value", reused}}});
+}
+
 }  // namespace
 
 void run_speed_accuracy_study(const StudyOptions& o) {
@@ -325,59 +452,16 @@ void run_speed_accuracy_study(const StudyOptions& o) {
   const fs::path scene = base_scene_path();
   if (!fs::exists(scene)) throw InputError(scene.string() + ": base scene not found (set ROOTDEM_SCENE_DIR)");
   auto configs = sim_configs(o.quick, sc);
-  std::vector<Point> pts;
   std::vector<std::vector<RunResult>> results;
   std::size_t reused = 0;  // runs finished by an earlier invocation (the wall time then excludes them)
   for (auto& c : configs) {
     keep_stable(c, scene, sc.base);
-    const fs::path file = o.out / "sweeps" / (c.name + ".toml");
-    std::map<std::string, std::string> overrides;
-    for (const auto& [key, value] : sc.base) overrides[key] = value;
-    for (const auto& [key, value] : c.set) overrides[key] = value;  // the configuration's own win
-    write_sweep_file(file, {"speed-accuracy study, configuration \"" + c.name + "\": the paper's uniform scene at reduced size",
-                            c.name, scene, sc.seeds, overrides});
-    const SweepPlan plan = load_sweep(file);
-    SweepOptions so;
-    so.out = o.out / "runs" / c.name;
-    // One run at a time with every core, as a user runs one scene: wall times are comparable.
-    so.jobs = 1;
-    so.threads_per_job = 0;
-    so.render = false;
-    so.bed_cache_dir = o.bed_cache_dir;
-    so.quiet = true;
-    const auto ts = Clock::now();
-    const SweepOutcome out = run_sweep(plan, so);
-    reused += out.skipped;
-    std::vector<RunResult> rr;
-    for (const auto& run : plan.runs) rr.push_back(read_run(so.out / "runs" / run.id));
-    std::fprintf(stderr, "[speed-accuracy] %-22s %zu/%zu runs ok (%.0f s)\n", c.name.c_str(), out.done, out.total,
-                 std::chrono::duration<double>(Clock::now() - ts).count());
-    results.push_back(rr);
+    results.push_back(run_configuration(c, scene, sc, o, reused));
   }
   // Errors relative to the reference ensemble.
   const auto& ref = results[0];
-  for (std::size_t k = 0; k < configs.size(); ++k) {
-    const auto& c = configs[k];
-    Point p{"simulation", c.name, c.knob, c.value};
-    p.is_default = c.is_default;
-    p.is_reference = c.is_reference;
-    std::vector<double> wall, work;
-    for (const auto& r : results[k]) {
-      ++p.runs;
-      if (r.ok) ++p.runs_ok, wall.push_back(r.growth_wall_s), work.push_back(r.work_element_steps);
-    }
-    p.work = median(work);
-    p.failed = p.runs_ok < 2;
-    // The median: on a shared machine a few runs are slowed by other jobs.
-    p.cost_s = median(wall);
-    p.error_se = 0;
-    for (int q = 0; q < 4; ++q) {
-      p.z[kQuantities[q]] = z_score(stats(column(results[k], q)), stats(column(ref, q)));
-      p.error_se = std::max(p.error_se, p.z[kQuantities[q]]);
-    }
-    if (p.failed) p.error_se = std::numeric_limits<double>::infinity();
-    pts.push_back(p);
-  }
+  std::vector<Point> pts;
+  for (std::size_t k = 0; k < configs.size(); ++k) pts.push_back(simulation_point(configs[k], results[k], ref));
   nlohmann::json analysis_detail;
   const auto t_an = Clock::now();
   for (auto& p : analysis_points(ref, o.quick, analysis_detail)) pts.push_back(p);
@@ -398,50 +482,11 @@ void run_speed_accuracy_study(const StudyOptions& o) {
       "simulation: median growth-phase wall time per run (s); analysis: mean render + analysis time per root (s)";
   out["simulation"] = front_summary(pts, "simulation");
   out["simulation"]["seed_noise_floor_se"] = seed_noise_floor_se(4);
-  {
-    // The same front with a load-independent cost: element-steps integrated during growth (threads
-    // do not change it, so they are left out).
-    std::vector<CostError> ce;
-    std::vector<std::string> names;
-    for (const auto& p : pts)
-      if (p.group == "simulation" && !p.failed && p.knob != "threads" && std::isfinite(p.work))
-        ce.push_back({p.work, p.error_se}), names.push_back(p.name);
-    const auto f = pareto_front(ce);
-    nlohmann::json fw = nlohmann::json::array();
-    for (std::size_t k = 0; k < f.size(); ++k)
-      if (f[k]) fw.push_back(names[k]);
-    out["simulation"]["front_by_work"] = fw;
-  }
+  out["simulation"]["front_by_work"] = front_by_work(pts);
   out["analysis"] = front_summary(pts, "analysis");
   out["analysis"]["per_config"] = analysis_detail;
-  nlohmann::json arr = nlohmann::json::array();
   std::ostringstream csv;
-  csv << "group,name,knob,value,cost_s,work_element_steps,error_se,on_front,is_default,is_reference,failed,runs_ok,runs";
-  for (const char* q : kQuantities) csv << ",z_" << q;
-  csv << ",z_skeleton_length_mm\n";
-  for (const auto& p : pts) {
-    nlohmann::json j{{"group", p.group}, {"name", p.name}, {"knob", p.knob}, {"value", p.value}, {"cost_s", p.cost_s},
-                     {"work_element_steps", std::isfinite(p.work) ? nlohmann::json(p.work) : nlohmann::json(nullptr)},
-                     {"error_se", std::isfinite(p.error_se) ? nlohmann::json(p.error_se) : nlohmann::json(nullptr)},
-                     {"on_front", p.z.count("on_front") && p.z.at("on_front") > 0}, {"is_default", p.is_default},
-                     {"is_reference", p.is_reference}, {"failed", p.failed}, {"runs_ok", p.runs_ok}, {"runs", p.runs}};
-    std::string value = p.value;
-    std::replace(value.begin(), value.end(), ',', ';');
-    csv << p.group << ',' << p.name << ',' << p.knob << ',' << value << ',' << num(p.cost_s) << ','
-        << (std::isfinite(p.work) ? num(p.work) : "") << ','
-        << (std::isfinite(p.error_se) ? num(p.error_se) : "inf") << ',' << (j["on_front"].get<bool>() ? 1 : 0) << ','
-        << p.is_default << ',' << p.is_reference << ',' << p.failed << ',' << p.runs_ok << ',' << p.runs;
-    for (const char* q : {"tip_depth_mm", "root_length_mm", "fractal_dimension", "cap_reaction_N", "skeleton_length_mm"}) {
-      csv << ',';
-      if (p.z.count(q)) {
-        csv << (std::isfinite(p.z.at(q)) ? num(p.z.at(q)) : "inf");
-        j["z_" + std::string(q)] = std::isfinite(p.z.at(q)) ? nlohmann::json(p.z.at(q)) : nlohmann::json(nullptr);
-      }
-    }
-    csv << '\n';
-    arr.push_back(j);
-  }
-  out["configs"] = arr;
+  out["configs"] = points_table(pts, csv);
   write_file_atomic(o.out / "speed_accuracy.csv", csv.str());
   run_plot_script("study_speed_accuracy.py",
                   {(o.out / "speed_accuracy.csv").string(), num(seed_noise_floor_se(4)), (o.out / "speed_accuracy_simulation_pareto.png").string(),
@@ -452,34 +497,11 @@ void run_speed_accuracy_study(const StudyOptions& o) {
   getloadavg(load_end, 1);
   out["load_average_1min"] = {load_start[0], load_end[0]};  // timings are only as clean as the machine was idle
   out["wall_time_analysis_s"] = analysis_wall;
-  auto describe = [](const nlohmann::json& g) {
-    if (!g.contains("default")) return std::string("default missing");
-    const auto& d = g["default"];
-    char b[160];
-    std::snprintf(b, sizeof b, "%s (error %.2f SE, excess over front %.2f SE, cost ×%.2f of front)",
-                  d["on_front"].get<bool>() ? "on the front" : "off the front", d["error_se"].get<double>(),
-                  d["excess_error_se"].get<double>(), d["cost_ratio_to_front"].get<double>());
-    return std::string(b);
-  };
-  auto join = [](const nlohmann::json& a) {
-    std::string s;
-    for (const auto& x : a) s += (s.empty() ? "" : ", ") + x.get<std::string>();
-    return s;
-  };
-  out["headline"] = nlohmann::json::array(
-      {{{"label", "simulation defaults"}, {"value", describe(out["simulation"])}},
-       {{"label", "seed-noise floor of the simulation error (SE, 95 %)"}, {"value", std::round(100 * seed_noise_floor_se(4)) / 100}},
-       {{"label", "simulation Pareto front"}, {"value", join(out["simulation"]["front"])}},
-       {{"label", "simulation Pareto front by work (element-steps)"}, {"value", join(out["simulation"]["front_by_work"])}},
-       {{"label", "analysis defaults"}, {"value", describe(out["analysis"])}},
-       {{"label", "analysis Pareto front"}, {"value", join(out["analysis"]["front"])}},
-       {{"label", "seeds per configuration"}, {"value", sc.seeds}},
-       {{"label", "study wall time (s)"}, {"value", std::round(wall)}},
-       {{"label", "runs reused from an earlier invocation"}, {"value", reused}}});
+  out["headline"] = headline(out, sc.seeds, wall, reused);
   out["runs_reused"] = reused;
   write_file_atomic(o.out / "speed_accuracy.json", out.dump(2) + "\n");
   std::printf("speed-accuracy: simulation defaults %s; analysis defaults %s; %.0f s\n",
-              describe(out["simulation"]).c_str(), describe(out["analysis"]).c_str(), wall);
+              describe_default(out["simulation"]).c_str(), describe_default(out["analysis"]).c_str(), wall);
 }
 
 }  // namespace rootdem::workflow
