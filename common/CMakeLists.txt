@@ -5,6 +5,7 @@ add_library(rootdem_common STATIC
   error.cpp
   plot_runner.cpp
   program_paths.cpp
+  spawn_logged.cpp
   write_faults.cpp
 )
 target_include_directories(rootdem_common PUBLIC ${CMAKE_SOURCE_DIR})

@@ -40,6 +40,7 @@ add_library(rootdem_workflow STATIC
   simulate_run.cpp
   study_degradation.cpp
   study_flexibility.cpp
+  study_options.cpp
   study_speed_accuracy.cpp
   study_stability.cpp
   sweep_guard.cpp

@@ -17,15 +17,25 @@ namespace rootdem::workflow {
 namespace fs = std::filesystem;
 namespace an = rootdem::analysis;
 
+namespace {
+
+// D with its interval and fit, the skeleton length in px and (with a scale) mm; null where unmeasured.
+template <class Box>
+void add_dimension_and_length(nlohmann::json& j, const Box& box, double length_px, const std::optional<double>& px_per_mm) {
+  const bool d = box.has_estimate;
+  j["fractal_dimension"] = d ? nlohmann::json(box.fractal_dimension) : nlohmann::json(nullptr);
+  j["fractal_dimension_ci95"] = d ? nlohmann::json::array({box.ci95_low, box.ci95_high}) : nlohmann::json(nullptr);
+  j["r_squared"] = d ? nlohmann::json(box.r_squared) : nlohmann::json(nullptr);
+  j["length_px"] = length_px;
+  j["length_mm"] = px_per_mm ? nlohmann::json(length_px / *px_per_mm) : nlohmann::json(nullptr);
+  j["px_per_mm"] = px_per_mm ? nlohmann::json(*px_per_mm) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
 nlohmann::json measurement_summary(const an::Measurement& m) {
   nlohmann::json j;
-  const bool d = m.box.has_estimate;
-  j["fractal_dimension"] = d ? nlohmann::json(m.box.fractal_dimension) : nlohmann::json(nullptr);
-  j["fractal_dimension_ci95"] = d ? nlohmann::json::array({m.box.ci95_low, m.box.ci95_high}) : nlohmann::json(nullptr);
-  j["r_squared"] = d ? nlohmann::json(m.box.r_squared) : nlohmann::json(nullptr);
-  j["length_px"] = m.length_px;
-  j["length_mm"] = m.px_per_mm ? nlohmann::json(m.length_px / *m.px_per_mm) : nlohmann::json(nullptr);
-  j["px_per_mm"] = m.px_per_mm ? nlohmann::json(*m.px_per_mm) : nlohmann::json(nullptr);
+  add_dimension_and_length(j, m.box, m.length_px, m.px_per_mm);
   j["status"] = m.status;
   j["input"] = an::to_string(m.input);
   return j;
@@ -68,13 +78,7 @@ nlohmann::json primary_root_summary(const an::Analysis& a) {
     return j;
   }
   const an::PrimaryRoot& p = m.traits->primary;
-  const bool d = p.box.has_estimate;
-  j["fractal_dimension"] = d ? nlohmann::json(p.box.fractal_dimension) : nlohmann::json(nullptr);
-  j["fractal_dimension_ci95"] = d ? nlohmann::json::array({p.box.ci95_low, p.box.ci95_high}) : nlohmann::json(nullptr);
-  j["r_squared"] = d ? nlohmann::json(p.box.r_squared) : nlohmann::json(nullptr);
-  j["length_px"] = p.length_px;
-  j["length_mm"] = m.px_per_mm ? nlohmann::json(p.length_px / *m.px_per_mm) : nlohmann::json(nullptr);
-  j["px_per_mm"] = m.px_per_mm ? nlohmann::json(*m.px_per_mm) : nlohmann::json(nullptr);
+  add_dimension_and_length(j, p.box, p.length_px, m.px_per_mm);
   j["tortuosity"] = p.tortuosity;
   j["tip_angle_deg"] = p.tip_angle_deg;
   j["status"] = p.box.status;

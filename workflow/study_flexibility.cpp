@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using Overrides = std::vector<std::pair<std::string, std::string>>;
+using Overrides = SceneOverrides;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string num(double v) {
@@ -202,14 +202,7 @@ void run_flexibility_study(const StudyOptions& o) {
   // stiffness, or when a run's mean tip force comes within a fifth of the largest push.
   const bool drive_limits = worst_max_fraction > 0.1 || highest_force > 0.8 * max_drive_N;
 
-  nlohmann::json out;
-  out["study"] = "flexibility";
-  out["quick"] = o.quick;
-  out["seeds_per_point"] = sc.seeds;
-  out["base_scene"] = scene_path.filename().string();
-  nlohmann::json ov = nlohmann::json::object();
-  for (const auto& [k, v] : sc.base) ov[k] = v;
-  out["scene_overrides"] = ov;
+  nlohmann::json out = study_record("flexibility", o.quick, "seeds_per_point", sc.seeds, scene_path, sc.base);
   out["flexibility_definition"] =
       "eta = k_n d^3 / EI: k_n the root-soil normal spring (Table 1 K_nrs), d the mean grain diameter, EI the root's "
       "bending stiffness";

@@ -37,7 +37,7 @@ namespace fs = std::filesystem;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using Overrides = std::vector<std::pair<std::string, std::string>>;
+using Overrides = SceneOverrides;
 
 // The paper's uniform scene at reduced size: the same laws, constants and sizes in a 40 mm box, a
 // short growth. Written into every sweep file, so the runs say what they are.
@@ -467,14 +467,7 @@ void run_speed_accuracy_study(const StudyOptions& o) {
   for (auto& p : analysis_points(ref, o.quick, analysis_detail)) pts.push_back(p);
   const double analysis_wall = std::chrono::duration<double>(Clock::now() - t_an).count();
 
-  nlohmann::json out;
-  out["study"] = "speed-accuracy";
-  out["quick"] = o.quick;
-  out["seeds"] = sc.seeds;
-  out["base_scene"] = scene.filename().string();
-  nlohmann::json base = nlohmann::json::object();
-  for (const auto& [k, v] : sc.base) base[k] = v;
-  out["scene_overrides"] = base;
+  nlohmann::json out = study_record("speed-accuracy", o.quick, "seeds", sc.seeds, scene, sc.base);
   out["error_definition"] =
       "max over quantities of |mean(config) - mean(reference)| / standard error of the reference ensemble mean "
       "(simulation: tip depth, root length, D, mean cap reaction; analysis: D, skeleton length)";

@@ -2,16 +2,9 @@
 // `rootdem study stability`: (a) the measured blow-up dt of every damping/integration variant on a
 // small bed with the paper's three sizes, against the predicted critical step; (b) how the image
 // analysis degrades (workflow/study_degradation.hpp). Writes stability.json, CSVs and charts into out.
-#include <filesystem>
-#include <string>
+#include "workflow/study_options.hpp"
 
 namespace rootdem::workflow {
-
-struct StudyOptions {
-  std::filesystem::path out;
-  bool quick = false;
-  std::string bed_cache_dir;  // speed-accuracy only; empty: the default cache
-};
 
 void run_stability_study(const StudyOptions& options);
 

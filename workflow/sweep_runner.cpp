@@ -4,11 +4,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
 #include <algorithm>
 #include <omp.h>
 #include <set>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -18,6 +16,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/spawn_logged.hpp"
 #include "sim/bed_cache.hpp"
 #include "workflow/run_lock.hpp"
 #include "workflow/simulate_run.hpp"
@@ -27,8 +26,6 @@
 #ifdef ROOTDEM_HAVE_MPI
 #include <mpi.h>
 #endif
-
-extern char** environ;
 
 namespace rootdem::workflow {
 
@@ -72,33 +69,16 @@ std::vector<std::string> simulate_argv(const SweepPlan& plan, const SweepRun& ru
 }
 
 pid_t spawn_run(const std::vector<std::string>& args, const fs::path& log, int threads) {
-  std::vector<std::string> env_store;
-  for (char** e = environ; *e; ++e) {
-    const std::string kv = *e;
-    if (kv.rfind("OMP_NUM_THREADS=", 0) == 0 || kv.rfind("OMP_WAIT_POLICY=", 0) == 0 || kv.rfind("ROOTDEM_PARENT_PID=", 0) == 0)
-      continue;
-    env_store.push_back(kv);
-  }
+  std::vector<std::string> env;
+  for (const std::string& kv : current_environment())
+    if (kv.rfind("OMP_NUM_THREADS=", 0) != 0 && kv.rfind("OMP_WAIT_POLICY=", 0) != 0 && kv.rfind("ROOTDEM_PARENT_PID=", 0) != 0)
+      env.push_back(kv);
   // The run dies with this process (app/main.cpp), so a killed sweep leaves no orphan behind.
-  env_store.push_back("ROOTDEM_PARENT_PID=" + std::to_string(::getpid()));
-  env_store.push_back("OMP_NUM_THREADS=" + std::to_string(threads));
+  env.push_back("ROOTDEM_PARENT_PID=" + std::to_string(::getpid()));
+  env.push_back("OMP_NUM_THREADS=" + std::to_string(threads));
   // Several runs share the cores: threads that wait sleep instead of spinning.
-  env_store.push_back("OMP_WAIT_POLICY=passive");
-  std::vector<char*> envp, argv;
-  for (auto& e : env_store) envp.push_back(e.data());
-  envp.push_back(nullptr);
-  std::vector<std::string> arg_store = args;
-  for (auto& a : arg_store) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), envp.data());
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw EnvironmentError("cannot start a sweep run (" + args[0] + "): " + std::string(std::strerror(rc)));
-  return pid;
+  env.push_back("OMP_WAIT_POLICY=passive");
+  return spawn_logged(args, env, log);
 }
 
 // A run that ended without a summary (refused input, crash, kill) gets one saying so, with the

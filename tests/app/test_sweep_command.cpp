@@ -1,9 +1,6 @@
 // rootdem sweep: expansion, resume after a kill, shards and MPI give the rows of a plain run, and a
 // bad sweep file is refused before anything runs.
 #include <chrono>
-#include <fcntl.h>
-#include <sys/file.h>
-#include <time.h>
 #include <unistd.h>
 #include <csignal>
 #include <gtest/gtest.h>
@@ -13,6 +10,7 @@
 #include <sys/wait.h>
 #include <thread>
 
+#include "tests/support/lock_holder.hpp"
 #include "tests/support/rootdem_command.hpp"
 #include "workflow/run_lock.hpp"
 #include "workflow/sweep_table.hpp"
@@ -49,27 +47,10 @@ int gone_pid() {
   return pid;
 }
 
-// A child process holding run directory `dir`'s lock, as a killed sweep's dying run does, for
-// `hold_ms`; returns once it holds it.
+// A child process holding run directory `dir`, as a killed sweep's dying run does, for `hold_ms`.
 pid_t hold_run_directory(const fs::path& dir, int hold_ms) {
   fs::create_directories(dir);
-  int ready[2];
-  if (::pipe(ready) != 0) return -1;
-  const std::string file = (dir / workflow::kRunLockFile).string();
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int fd = ::open(file.c_str(), O_RDWR | O_CREAT, 0644);
-    if (fd < 0 || ::flock(fd, LOCK_EX) != 0) ::_exit(1);
-    (void)!::write(ready[1], "x", 1);
-    const timespec t{hold_ms / 1000, (hold_ms % 1000) * 1000000L};
-    ::nanosleep(&t, nullptr);
-    ::_exit(0);
-  }
-  char c = 0;
-  ::close(ready[1]);
-  (void)!::read(ready[0], &c, 1);
-  ::close(ready[0]);
-  return pid;
+  return test::hold_lock_in_child(dir / workflow::kRunLockFile, hold_ms);
 }
 
 std::vector<std::string> sweep_args(const fs::path& out, const fs::path& beds) {

@@ -3,14 +3,12 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
-#include <fcntl.h>
 #include <fstream>
-#include <spawn.h>
 #include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
 
-extern char** environ;
+#include "common/spawn_logged.hpp"
 
 namespace rootdem::test {
 
@@ -32,24 +30,11 @@ std::string shell_quoted(const std::string& s) {
 }  // namespace
 
 int start_rootdem(const std::vector<std::string>& args, const fs::path& log, const std::vector<std::string>& env) {
-  std::vector<std::string> store{ROOTDEM_EXE};
-  store.insert(store.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : store) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  std::vector<std::string> env_store = env;
-  std::vector<char*> envp;
-  for (auto& e : env_store) envp.push_back(e.data());
-  for (char** e = environ; *e; ++e) envp.push_back(*e);
-  envp.push_back(nullptr);
-  pid_t pid = -1;
-  posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), envp.data());
-  posix_spawn_file_actions_destroy(&fa);
-  return pid;
+  std::vector<std::string> argv{ROOTDEM_EXE};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<std::string> environment = env;  // first, so they win over the test's own
+  for (const std::string& kv : current_environment()) environment.push_back(kv);
+  return spawn_logged(argv, environment, log);
 }
 
 CommandResult run_rootdem(const std::vector<std::string>& args, const std::vector<std::string>& env) {

@@ -2,14 +2,12 @@
 // when the holder is gone, and a holder that stays makes it give up after its limit.
 #include <chrono>
 #include <csignal>
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <sys/file.h>
 #include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "common/error.hpp"
+#include "tests/support/lock_holder.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "workflow/run_lock.hpp"
 
@@ -19,25 +17,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// A child process that holds dir's run lock for `hold_ms`, then exits; returns once it holds it.
 pid_t hold_run_lock(const std::filesystem::path& dir, int hold_ms) {
-  int ready[2];
-  if (::pipe(ready) != 0) return -1;
-  const std::string file = (dir / kRunLockFile).string();
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int fd = ::open(file.c_str(), O_RDWR | O_CREAT, 0644);
-    if (fd < 0 || ::flock(fd, LOCK_EX) != 0) ::_exit(1);
-    (void)!::write(ready[1], "x", 1);
-    const timespec t{hold_ms / 1000, (hold_ms % 1000) * 1000000L};
-    ::nanosleep(&t, nullptr);
-    ::_exit(0);
-  }
-  char c = 0;
-  ::close(ready[1]);
-  (void)!::read(ready[0], &c, 1);
-  ::close(ready[0]);
-  return pid;
+  return test::hold_lock_in_child(dir / kRunLockFile, hold_ms);
 }
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
