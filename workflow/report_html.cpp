@@ -44,10 +44,8 @@ th{background:#f2f2f2}.pass{color:#176f2c;font-weight:bold}.fail{color:#b00020;f
 img{max-width:100%;border:1px solid #ddd}figure{margin:1.5em 0}figcaption{font-size:90%;color:#444}
 code{background:#f4f4f4;padding:0 3px})";
 
-}  // namespace
-
-std::string report_html(const json& r) {
-  std::ostringstream h;
+// The page head, what was reproduced, quick mode and overrides.
+void write_intro(std::ostringstream& h, const json& r) {
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>rootdem validation report</title><style>"
     << kStyle << "</style></head><body>\n";
   h << "<h1>rootdem validation report</h1>\n<p>Reproduction of Nakashima et al., <em>A model of root elongation by "
@@ -67,6 +65,10 @@ std::string report_html(const json& r) {
     for (const auto& o : r["overrides"]) h << esc(o.get<std::string>()) << " ";
     h << "</code></p>\n";
   }
+}
+
+// The verdict and every check, by kind; the photo pipeline per root.
+void write_checks(std::ostringstream& h, const json& r) {
   h << "<h2>Verdict: " << esc(r.value("verdict", "")) << "</h2>\n<p><strong>" << esc(r.value("summary", ""))
     << "</strong> (exit status " << r.value("exit_status", -1) << "). Validation checks decide on the ensemble's 95 % "
        "confidence interval; each fails a deliberately wrong variant in the test suite (its negative control). "
@@ -128,7 +130,10 @@ std::string report_html(const json& r) {
       h << " " << esc(p.value("case", "")) << " seed " << p.value("seed", 0) << ": " << num(p["difference"]) << ";";
     h << " (the check takes their mean, the pipelines' bias).</p>\n";
   }
+}
 
+// The D table with the paper's values, the ensembles' headline numbers.
+void write_dimensions(std::ostringstream& h, const json& r) {
   h << "<h2>Box-counting dimension D</h2>\n<p>Simulation: ensemble mean ± 95 % CI (Student t over seeds) of each "
        "final root's exact mask, thinned and box-counted; photographs: D ± 95 % CI of the fit. Paper values from "
        "Results 2 and Discussion 3.1.</p>\n<table><tr><th>root</th><th>source</th><th>D</th><th>paper</th></tr>\n";
@@ -160,7 +165,10 @@ std::string report_html(const json& r) {
     h << "</table>\n<p>Each run's files (summary.json, timeseries.csv, root.csv, root.rsml, frames/) are in "
          "<code>ensembles/&lt;case&gt;/runs/&lt;id&gt;/</code>; <code>ensembles/&lt;case&gt;/sweep.csv</code> tabulates them.</p>\n";
   }
+}
 
+// The figures, then the studies' charts and numbers.
+void write_figures(std::ostringstream& h, const json& r) {
   h << "<h2>Figures</h2>\n";
   for (const auto& f : r["figures"])
     h << "<figure><img src=\"" << esc(f.value("file", "")) << "\" alt=\"" << esc(f.value("file", "")) << "\"><figcaption>"
@@ -194,7 +202,10 @@ std::string report_html(const json& r) {
       h << "<figure><img src=\"" << esc(f.value("file", "")) << "\"><figcaption>" << esc(f.value("caption", ""))
         << "</figcaption></figure>\n";
   }
+}
 
+// Versions, machine, scenes and the wall time of each stage.
+void write_provenance(std::ostringstream& h, const json& r) {
   h << "<h2>Provenance</h2>\n<table>";
   const json& p = r["provenance"];
   h << "<tr><td>rootdem</td><td>" << esc(p.value("rootdem_version", "")) << " (" << esc(p.value("rootdem_commit", ""))
@@ -211,6 +222,17 @@ std::string report_html(const json& r) {
   for (const auto& s : r["stages"])
     h << "<tr><td>" << esc(s.value("stage", "")) << "</td><td>" << num(s["wall_time_s"], 1) << " s</td></tr>";
   h << "</table>\n<p>Everything above is also in <code>report.json</code>.</p>\n</body></html>\n";
+}
+
+}  // namespace
+
+std::string report_html(const json& r) {
+  std::ostringstream h;
+  write_intro(h, r);
+  write_checks(h, r);
+  write_dimensions(h, r);
+  write_figures(h, r);
+  write_provenance(h, r);
   return h.str();
 }
 

@@ -19,6 +19,18 @@ namespace an = rootdem::analysis;
 
 namespace {
 
+// `r` grown by a margin of a tenth of its longer side (at least 20 px) and widened to at least a
+// fifth of the image's shorter side, so a straight root is not cropped to a sliver.
+cv::Rect with_margin(cv::Rect r, cv::Size image) {
+  const int pad = std::max(20, std::max(r.width, r.height) / 10);
+  const int min_w = std::min(image.width, image.height) / 5;
+  r.x -= pad + std::max(0, (min_w - r.width) / 2);
+  r.width += 2 * pad + std::max(0, min_w - r.width);
+  r.y -= pad;
+  r.height += 2 * pad;
+  return r;
+}
+
 // D with its interval and fit, the skeleton length in px and (with a scale) mm; null where unmeasured.
 template <class Box>
 void add_dimension_and_length(nlohmann::json& j, const Box& box, double length_px, const std::optional<double>& px_per_mm) {
@@ -49,15 +61,7 @@ cv::Mat cropped_overlay(const an::Analysis& a, int max_side_px) {
     cv::Rect r = cv::boundingRect(found);
     r.x += a.images.origin.x;
     r.y += a.images.origin.y;
-    // A margin of a tenth of the longer side, and never thinner than a fifth of the image's
-    // shorter side, so a straight root is not cropped to a sliver.
-    const int pad = std::max(20, std::max(r.width, r.height) / 10);
-    const int min_w = std::min(overlay.cols, overlay.rows) / 5;
-    r.x -= pad + std::max(0, (min_w - r.width) / 2);
-    r.width += 2 * pad + std::max(0, min_w - r.width);
-    r.y -= pad;
-    r.height += 2 * pad;
-    box = r & box;
+    box = with_margin(r, overlay.size()) & box;
   }
   cv::Mat crop = overlay(box).clone();
   const double shrink = double(max_side_px) / std::max(crop.cols, crop.rows);
@@ -100,13 +104,7 @@ cv::Mat primary_root_overlay(const an::Analysis& a, int max_side_px) {
   if (!a.images.skeleton.empty()) bgr(cv::Rect(o, a.images.skeleton.size())).setTo(cv::Scalar(150, 150, 150), a.images.skeleton);
   const auto& path = a.architecture.roots.front().pixels;
   for (std::size_t i = 1; i < path.size(); ++i) cv::line(bgr, path[i - 1] + o, path[i] + o, cv::Scalar(0, 0, 255), stroke);
-  cv::Rect r = cv::boundingRect(path) + o;
-  const int pad = std::max(20, std::max(r.width, r.height) / 10);
-  const int min_w = std::min(bgr.cols, bgr.rows) / 5;
-  r.x -= pad + std::max(0, (min_w - r.width) / 2);
-  r.width += 2 * pad + std::max(0, min_w - r.width);
-  r.y -= pad;
-  r.height += 2 * pad;
+  const cv::Rect r = with_margin(cv::boundingRect(path) + o, bgr.size());
   cv::Mat crop = bgr(r & cv::Rect(0, 0, bgr.cols, bgr.rows)).clone();
   const double shrink = double(max_side_px) / std::max(crop.cols, crop.rows);
   if (shrink < 1.0) cv::resize(crop, crop, cv::Size(), shrink, shrink, cv::INTER_AREA);

@@ -30,13 +30,7 @@ namespace {
 using Overrides = SceneOverrides;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string num(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  std::string s = b;
-  if (s.find_first_of(".eE") == std::string::npos) s += ".0";
-  return s;
-}
+std::string num(double v) { return toml_float(v); }
 
 // The paper's uniform scene on a strip of its bed (the paper bed would take hours for 35 runs): the
 // same laws, constants, sizes and root model, a 60 mm wide box of 3,000 disks (about 86 mm deep),
@@ -113,6 +107,93 @@ std::vector<double> column(const Point& p, double RunResult::*field) {
 
 nlohmann::json finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
+// One EI point: its sweep (growth step kept within 80 % of the predicted limit), its runs read back.
+Point run_point(double ei, double kn, double mean_d, const Scale& sc, const fs::path& scene_path, const StudyOptions& o) {
+  Point p;
+  p.ei = ei;
+  p.eta = dimensionless_flexibility(kn, mean_d, ei);
+  Overrides set = sc.base;
+  set.push_back({"root.bending_stiffness_N_m2", num(ei)});
+  // A stiff root's bending zigzag may need a finer growth step: 80 % of the predicted limit.
+  SceneDef s = load_scene(scene_path, as_overrides(set));
+  const StabilityReport st = scene_stability(s);
+  p.growth_dt_s = std::min(s.numerics.growth_step_s(), 0.8 * st.critical_dt_s);
+  if (p.growth_dt_s < s.numerics.growth_step_s()) set.push_back({"numerics.growth_dt_s", num(p.growth_dt_s)});
+  char name[32];
+  std::snprintf(name, sizeof name, "ei_%.0e", ei);
+  const fs::path file = o.out / "sweeps" / (std::string(name) + ".toml");
+  write_sweep_file(file, {std::string("flexibility study, point \"") + name + "\": the paper's uniform scene on a strip of its bed",
+                          name, scene_path, sc.seeds, std::map<std::string, std::string>(set.begin(), set.end())});
+  const SweepPlan plan = load_sweep(file);
+  SweepOptions so;
+  so.out = o.out / "runs" / name;
+  so.jobs = 1;
+  so.render = false;
+  so.bed_cache_dir = o.bed_cache_dir;
+  so.quiet = true;
+  const SweepOutcome out = run_sweep(plan, so);
+  for (const auto& run : plan.runs) p.runs.push_back(read_run(so.out / "runs" / run.id, run.id));
+  std::fprintf(stderr, "[flexibility] EI %-8.1e eta %-9.3g %zu/%zu runs ok\n", ei, p.eta, out.done + out.skipped, out.total);
+  return p;
+}
+
+// Per point the ensemble means with 95 % CIs (JSON and the two CSVs), and what the fits take.
+struct PointTables {
+  nlohmann::json points = nlohmann::json::array();
+  std::ostringstream points_csv, runs_csv;
+  std::vector<double> eta, force, force_se;
+  double worst_max_fraction = 0, highest_force = 0;
+};
+
+void tabulate_points(const std::vector<Point>& points, PointTables& t) {
+  t.points_csv << "bending_stiffness_N_m2,flexibility,growth_dt_s,runs_ok,tip_force_N,tip_force_ci95_low,tip_force_ci95_high,"
+                  "tortuosity,tortuosity_ci95_low,tortuosity_ci95_high,fractal_dimension,fractal_dimension_ci95_low,"
+                  "fractal_dimension_ci95_high,spring_at_max_fraction\n";
+  t.runs_csv << "bending_stiffness_N_m2,flexibility,run,status,tip_force_N,tortuosity,fractal_dimension,tip_depth_mm,"
+                "root_length_mm,spring_mean_force_N,spring_at_max_fraction\n";
+  for (const auto& p : points) {
+    const auto f = column(p, &RunResult::tip_force_N), tq = column(p, &RunResult::tortuosity),
+               d = column(p, &RunResult::fractal_dimension), mx = column(p, &RunResult::max_stiffness_fraction);
+    const MeanCi mf = mean_ci(f), mt = mean_ci(tq), md = mean_ci(d), mm = mean_ci(mx);
+    if (mf.n >= 2 && mf.mean > 0) {
+      t.eta.push_back(p.eta);
+      t.force.push_back(mf.mean);
+      t.force_se.push_back(std::max(mf.sd / std::sqrt(double(mf.n)), 1e-6 * mf.mean));
+    }
+    t.worst_max_fraction = std::max(t.worst_max_fraction, mm.n ? mm.mean : 0.0);
+    for (double x : f) t.highest_force = std::max(t.highest_force, x);
+    auto ci = [](const MeanCi& m, int side) { return m.ci95_half ? m.mean + side * *m.ci95_half : kNaN; };
+    t.points_csv << num(p.ei) << ',' << num(p.eta) << ',' << num(p.growth_dt_s) << ',' << mf.n << ',' << num(mf.mean) << ','
+                 << num(ci(mf, -1)) << ',' << num(ci(mf, 1)) << ',' << num(mt.mean) << ',' << num(ci(mt, -1)) << ','
+                 << num(ci(mt, 1)) << ',' << num(md.mean) << ',' << num(ci(md, -1)) << ',' << num(ci(md, 1)) << ','
+                 << num(mm.n ? mm.mean : kNaN) << '\n';
+    for (const auto& r : p.runs)
+      t.runs_csv << num(p.ei) << ',' << num(p.eta) << ',' << r.id << ',' << r.status << ',' << num(r.tip_force_N) << ','
+                 << num(r.tortuosity) << ',' << num(r.fractal_dimension) << ',' << num(r.tip_depth_mm) << ','
+                 << num(r.length_mm) << ',' << num(r.spring_mean_N) << ',' << num(r.max_stiffness_fraction) << '\n';
+    t.points.push_back({{"bending_stiffness_N_m2", p.ei},
+                        {"flexibility", p.eta},
+                        {"growth_dt_s", p.growth_dt_s},
+                        {"tip_force_N", to_json(mf, f)},
+                        {"tortuosity", to_json(mt, tq)},
+                        {"fractal_dimension", to_json(md, d)},
+                        {"spring_at_max_stiffness_fraction", to_json(mm, mx)}});
+  }
+}
+
+nlohmann::json exponential_fit_json(const ExponentialFit& fit, double kn, double mean_d) {
+  return {{"model", "tip_force = F_flexible + (F_stiff - F_flexible) exp(-eta / eta_c), weighted least squares"},
+          {"ok", fit.ok},
+          {"F_stiff_N", finite(fit.f_stiff)},
+          {"F_stiff_ci95_N", {finite(fit.f_stiff_low), finite(fit.f_stiff_high)}},
+          {"F_flexible_N", finite(fit.f_flexible)},
+          {"F_flexible_ci95_N", {finite(fit.f_flexible_low), finite(fit.f_flexible_high)}},
+          {"eta_c", finite(fit.eta_c)},
+          {"eta_c_ci95", {finite(fit.eta_c_low), finite(fit.eta_c_high)}},
+          {"EI_c_N_m2", finite(kn * mean_d * mean_d * mean_d / fit.eta_c)},
+          {"r_squared", finite(fit.r_squared)}};
+}
+
 }  // namespace
 
 void run_flexibility_study(const StudyOptions& o) {
@@ -129,78 +210,14 @@ void run_flexibility_study(const StudyOptions& o) {
   const double max_drive_N = rt.max_virtual_spring_kn_N_m * (rt.spring_natural_length_m - rt.precompressed_length_m);
 
   std::vector<Point> points;
-  for (const double ei : sc.ei) {
-    Point p;
-    p.ei = ei;
-    p.eta = dimensionless_flexibility(kn, mean_d, ei);
-    Overrides set = sc.base;
-    set.push_back({"root.bending_stiffness_N_m2", num(ei)});
-    // A stiff root's bending zigzag may need a finer growth step: 80 % of the predicted limit.
-    SceneDef s = load_scene(scene_path, as_overrides(set));
-    const StabilityReport st = scene_stability(s);
-    p.growth_dt_s = std::min(s.numerics.growth_step_s(), 0.8 * st.critical_dt_s);
-    if (p.growth_dt_s < s.numerics.growth_step_s()) set.push_back({"numerics.growth_dt_s", num(p.growth_dt_s)});
-    char name[32];
-    std::snprintf(name, sizeof name, "ei_%.0e", ei);
-    const fs::path file = o.out / "sweeps" / (std::string(name) + ".toml");
-    write_sweep_file(file, {std::string("flexibility study, point \"") + name + "\": the paper's uniform scene on a strip of its bed",
-                            name, scene_path, sc.seeds, std::map<std::string, std::string>(set.begin(), set.end())});
-    const SweepPlan plan = load_sweep(file);
-    SweepOptions so;
-    so.out = o.out / "runs" / name;
-    so.jobs = 1;
-    so.render = false;
-    so.bed_cache_dir = o.bed_cache_dir;
-    so.quiet = true;
-    const SweepOutcome out = run_sweep(plan, so);
-    for (const auto& run : plan.runs) p.runs.push_back(read_run(so.out / "runs" / run.id, run.id));
-    std::fprintf(stderr, "[flexibility] EI %-8.1e eta %-9.3g %zu/%zu runs ok\n", ei, p.eta, out.done + out.skipped, out.total);
-    points.push_back(std::move(p));
-  }
-
-  // Per point: ensemble means with 95 % CIs.
-  nlohmann::json jp = nlohmann::json::array();
-  std::vector<double> eta, force, force_se;
-  std::ostringstream pcsv, rcsv;
-  pcsv << "bending_stiffness_N_m2,flexibility,growth_dt_s,runs_ok,tip_force_N,tip_force_ci95_low,tip_force_ci95_high,"
-          "tortuosity,tortuosity_ci95_low,tortuosity_ci95_high,fractal_dimension,fractal_dimension_ci95_low,"
-          "fractal_dimension_ci95_high,spring_at_max_fraction\n";
-  rcsv << "bending_stiffness_N_m2,flexibility,run,status,tip_force_N,tortuosity,fractal_dimension,tip_depth_mm,"
-          "root_length_mm,spring_mean_force_N,spring_at_max_fraction\n";
-  double worst_max_fraction = 0, highest_force = 0;
-  for (const auto& p : points) {
-    const auto f = column(p, &RunResult::tip_force_N), tq = column(p, &RunResult::tortuosity),
-               d = column(p, &RunResult::fractal_dimension), mx = column(p, &RunResult::max_stiffness_fraction);
-    const MeanCi mf = mean_ci(f), mt = mean_ci(tq), md = mean_ci(d), mm = mean_ci(mx);
-    if (mf.n >= 2 && mf.mean > 0) {
-      eta.push_back(p.eta);
-      force.push_back(mf.mean);
-      force_se.push_back(std::max(mf.sd / std::sqrt(double(mf.n)), 1e-6 * mf.mean));
-    }
-    worst_max_fraction = std::max(worst_max_fraction, mm.n ? mm.mean : 0.0);
-    for (double x : f) highest_force = std::max(highest_force, x);
-    auto ci = [](const MeanCi& m, int side) { return m.ci95_half ? m.mean + side * *m.ci95_half : kNaN; };
-    pcsv << num(p.ei) << ',' << num(p.eta) << ',' << num(p.growth_dt_s) << ',' << mf.n << ',' << num(mf.mean) << ','
-         << num(ci(mf, -1)) << ',' << num(ci(mf, 1)) << ',' << num(mt.mean) << ',' << num(ci(mt, -1)) << ','
-         << num(ci(mt, 1)) << ',' << num(md.mean) << ',' << num(ci(md, -1)) << ',' << num(ci(md, 1)) << ','
-         << num(mm.n ? mm.mean : kNaN) << '\n';
-    for (const auto& r : p.runs)
-      rcsv << num(p.ei) << ',' << num(p.eta) << ',' << r.id << ',' << r.status << ',' << num(r.tip_force_N) << ','
-           << num(r.tortuosity) << ',' << num(r.fractal_dimension) << ',' << num(r.tip_depth_mm) << ','
-           << num(r.length_mm) << ',' << num(r.spring_mean_N) << ',' << num(r.max_stiffness_fraction) << '\n';
-    jp.push_back({{"bending_stiffness_N_m2", p.ei},
-                  {"flexibility", p.eta},
-                  {"growth_dt_s", p.growth_dt_s},
-                  {"tip_force_N", to_json(mf, f)},
-                  {"tortuosity", to_json(mt, tq)},
-                  {"fractal_dimension", to_json(md, d)},
-                  {"spring_at_max_stiffness_fraction", to_json(mm, mx)}});
-  }
-  const ExponentialFit fit = fit_exponential(eta, force, force_se);
-  const PowerLawFit power = fit_power_law(eta, force, force_se);
+  for (const double ei : sc.ei) points.push_back(run_point(ei, kn, mean_d, sc, scene_path, o));
+  PointTables t;
+  tabulate_points(points, t);
+  const ExponentialFit fit = fit_exponential(t.eta, t.force, t.force_se);
+  const PowerLawFit power = fit_power_law(t.eta, t.force, t.force_se);
   // The drive limits the tip force when the spring spends a tenth of its extension at its maximum
   // stiffness, or when a run's mean tip force comes within a fifth of the largest push.
-  const bool drive_limits = worst_max_fraction > 0.1 || highest_force > 0.8 * max_drive_N;
+  const bool drive_limits = t.worst_max_fraction > 0.1 || t.highest_force > 0.8 * max_drive_N;
 
   nlohmann::json out = study_record("flexibility", o.quick, "seeds_per_point", sc.seeds, scene_path, sc.base);
   out["flexibility_definition"] =
@@ -209,25 +226,16 @@ void run_flexibility_study(const StudyOptions& o) {
   out["contact_kn_N_m"] = kn;
   out["mean_grain_diameter_m"] = mean_d;
   out["tip_force_definition"] = "time mean of the soil's reaction on the cap along the elongation direction (cap_reaction_mean_N)";
-  out["points"] = jp;
-  out["exponential_fit"] = {{"model", "tip_force = F_flexible + (F_stiff - F_flexible) exp(-eta / eta_c), weighted least squares"},
-                            {"ok", fit.ok},
-                            {"F_stiff_N", finite(fit.f_stiff)},
-                            {"F_stiff_ci95_N", {finite(fit.f_stiff_low), finite(fit.f_stiff_high)}},
-                            {"F_flexible_N", finite(fit.f_flexible)},
-                            {"F_flexible_ci95_N", {finite(fit.f_flexible_low), finite(fit.f_flexible_high)}},
-                            {"eta_c", finite(fit.eta_c)},
-                            {"eta_c_ci95", {finite(fit.eta_c_low), finite(fit.eta_c_high)}},
-                            {"EI_c_N_m2", finite(kn * mean_d * mean_d * mean_d / fit.eta_c)},
-                            {"r_squared", finite(fit.r_squared)}};
+  out["points"] = t.points;
+  out["exponential_fit"] = exponential_fit_json(fit, kn, mean_d);
   out["power_law_fit"] = {{"model", "tip_force = C eta^b"}, {"ok", power.ok}, {"exponent", finite(power.exponent)},
                           {"r_squared", finite(power.r_squared)}};
   out["drive"] = {{"max_push_N", max_drive_N},
-                  {"largest_run_mean_tip_force_N", highest_force},
-                  {"largest_point_mean_fraction_at_max_stiffness", worst_max_fraction},
+                  {"largest_run_mean_tip_force_N", t.highest_force},
+                  {"largest_point_mean_fraction_at_max_stiffness", t.worst_max_fraction},
                   {"limits_the_force", drive_limits}};
-  write_file_atomic(o.out / "flexibility_points.csv", pcsv.str());
-  write_file_atomic(o.out / "flexibility_runs.csv", rcsv.str());
+  write_file_atomic(o.out / "flexibility_points.csv", t.points_csv.str());
+  write_file_atomic(o.out / "flexibility_runs.csv", t.runs_csv.str());
   write_file_atomic(o.out / "flexibility.json", out.dump(2) + "\n");
   run_plot_script("study_flexibility.py", {(o.out / "flexibility.json").string(), (o.out / "flexibility.png").string()});
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

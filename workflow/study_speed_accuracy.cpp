@@ -68,13 +68,7 @@ struct SimConfig {
   bool is_default = false, is_reference = false;
 };
 
-std::string num(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  std::string s = b;
-  if (s.find_first_of(".eE") == std::string::npos) s += ".0";
-  return s;
-}
+std::string num(double v) { return toml_float(v); }
 
 std::vector<SimConfig> sim_configs(bool quick, const Scale& sc) {
   std::vector<SimConfig> c;

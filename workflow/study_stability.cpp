@@ -80,73 +80,51 @@ std::string fmt(double v) {
   return b;
 }
 
-}  // namespace
-
-void run_stability_study(const StudyOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
-  fs::create_directories(o.out);
-  omp_set_num_threads(1);  // a few hundred disks: one thread is fastest and leaves a core free
-  const BedSpec spec = bed_spec(o.quick);
-  const SceneDef bed = stability_bed(spec);
-  const double shipped_dt = default_scene().numerics.dt_s;
-
-  nlohmann::json variants = nlohmann::json::array();
-  std::ostringstream csv, samples;
-  csv << "variant,damping,integrator,predicted_critical_dt_s,predicted_packed_dt_s,measured_stable_dt_s,"
-         "measured_blowup_dt_s,measured_over_predicted,probes,wall_time_s\n";
-  samples << "variant,dt_s,dt_over_predicted,tripped,steps,wall_time_s\n";
-  nlohmann::json def;
-  for (const Variant& v : kVariants) {
-    const SceneDef scene = apply(bed, v);
-    const StabilityReport pred = scene_stability(scene);
-    std::fprintf(stderr, "[stability] %-22s predicted %.3g s (packed %.3g s) ...", v.name, pred.critical_dt_s,
-                 pred.packed_dt_s);
-    std::fflush(stderr);
-    std::vector<double> grid = scan_grid(pred.critical_dt_s);
-    BlowupSearch s = find_blowup_dt(scene, grid, spec.duration_s, spec.rel_tol);
-    // Tripped already at the smallest scanned step: look further down by halves.
-    for (int k = 0; s.stable_dt_s == 0 && s.blowup_dt_s > 0 && k < 4; ++k) {
-      std::vector<double> lower{s.blowup_dt_s / 4, s.blowup_dt_s / 2, s.blowup_dt_s};
-      BlowupSearch d = find_blowup_dt(scene, lower, spec.duration_s, spec.rel_tol);
-      d.samples.insert(d.samples.begin(), s.samples.begin(), s.samples.end());
-      d.wall_time_s += s.wall_time_s;
-      s = d;
-    }
-    std::fprintf(stderr, " blow-up at %.3g s (%zu probes, %.1f s)\n", s.blowup_dt_s, s.samples.size(), s.wall_time_s);
-    const double ratio = s.blowup_dt_s > 0 ? s.blowup_dt_s / pred.critical_dt_s : 0.0;
-    csv << v.name << ',' << damping_name(v.damping) << ',' << integrator_name(v.integrator) << ','
-        << fmt(pred.critical_dt_s) << ',' << fmt(pred.packed_dt_s) << ',' << fmt(s.stable_dt_s) << ','
-        << fmt(s.blowup_dt_s) << ',' << fmt(ratio) << ',' << s.samples.size() << ',' << fmt(s.wall_time_s) << '\n';
-    std::string first_trip;
-    for (const auto& p : s.samples)
-      samples << v.name << ',' << fmt(p.dt_s) << ',' << fmt(p.dt_s / pred.critical_dt_s) << ',' << (p.tripped ? 1 : 0)
-              << ',' << p.steps << ',' << fmt(p.wall_time_s) << '\n';
-    nlohmann::json j{{"variant", v.name},
-                     {"damping", damping_name(v.damping)},
-                     {"integrator", integrator_name(v.integrator)},
-                     {"undamped", v.undamped},
-                     {"predicted_critical_dt_s", pred.critical_dt_s},
-                     {"predicted_packed_dt_s", pred.packed_dt_s},
-                     {"limiting_mode", describe_mode(pred.limiting)},
-                     {"limiting_packed_mode", describe_mode(pred.limiting_packed)},
-                     {"measured_stable_dt_s", s.stable_dt_s},
-                     {"measured_blowup_dt_s", s.blowup_dt_s},
-                     {"measured_over_predicted", ratio},
-                     {"probes", s.samples.size()},
-                     {"wall_time_s", s.wall_time_s}};
-    if (&v == &kVariants[0]) def = j;
-    variants.push_back(j);
+// One variant's blow-up step, measured by bisection and, when the smallest scanned step already
+// trips, by halving further down; its rows appended to the two CSVs.
+nlohmann::json probe_variant(const SceneDef& bed, const Variant& v, const BedSpec& spec, std::ostringstream& csv,
+                             std::ostringstream& samples) {
+  const SceneDef scene = apply(bed, v);
+  const StabilityReport pred = scene_stability(scene);
+  std::fprintf(stderr, "[stability] %-22s predicted %.3g s (packed %.3g s) ...", v.name, pred.critical_dt_s,
+               pred.packed_dt_s);
+  std::fflush(stderr);
+  std::vector<double> grid = scan_grid(pred.critical_dt_s);
+  BlowupSearch s = find_blowup_dt(scene, grid, spec.duration_s, spec.rel_tol);
+  // Tripped already at the smallest scanned step: look further down by halves.
+  for (int k = 0; s.stable_dt_s == 0 && s.blowup_dt_s > 0 && k < 4; ++k) {
+    std::vector<double> lower{s.blowup_dt_s / 4, s.blowup_dt_s / 2, s.blowup_dt_s};
+    BlowupSearch d = find_blowup_dt(scene, lower, spec.duration_s, spec.rel_tol);
+    d.samples.insert(d.samples.begin(), s.samples.begin(), s.samples.end());
+    d.wall_time_s += s.wall_time_s;
+    s = d;
   }
-  write_file_atomic(o.out / "stability.csv", csv.str());
-  write_file_atomic(o.out / "stability_probes.csv", samples.str());
-  run_plot_script("study_stability.py", {(o.out / "stability.csv").string(), (o.out / "stability_probes.csv").string(),
-                                         (o.out / "stability_dt_measured_vs_predicted.png").string(),
-                                         (o.out / "stability_dt_sweep.png").string(), fmt(shipped_dt)});
+  std::fprintf(stderr, " blow-up at %.3g s (%zu probes, %.1f s)\n", s.blowup_dt_s, s.samples.size(), s.wall_time_s);
+  const double ratio = s.blowup_dt_s > 0 ? s.blowup_dt_s / pred.critical_dt_s : 0.0;
+  csv << v.name << ',' << damping_name(v.damping) << ',' << integrator_name(v.integrator) << ','
+      << fmt(pred.critical_dt_s) << ',' << fmt(pred.packed_dt_s) << ',' << fmt(s.stable_dt_s) << ','
+      << fmt(s.blowup_dt_s) << ',' << fmt(ratio) << ',' << s.samples.size() << ',' << fmt(s.wall_time_s) << '\n';
+  for (const auto& p : s.samples)
+    samples << v.name << ',' << fmt(p.dt_s) << ',' << fmt(p.dt_s / pred.critical_dt_s) << ',' << (p.tripped ? 1 : 0)
+            << ',' << p.steps << ',' << fmt(p.wall_time_s) << '\n';
+  return {{"variant", v.name},
+          {"damping", damping_name(v.damping)},
+          {"integrator", integrator_name(v.integrator)},
+          {"undamped", v.undamped},
+          {"predicted_critical_dt_s", pred.critical_dt_s},
+          {"predicted_packed_dt_s", pred.packed_dt_s},
+          {"limiting_mode", describe_mode(pred.limiting)},
+          {"limiting_packed_mode", describe_mode(pred.limiting_packed)},
+          {"measured_stable_dt_s", s.stable_dt_s},
+          {"measured_blowup_dt_s", s.blowup_dt_s},
+          {"measured_over_predicted", ratio},
+          {"probes", s.samples.size()},
+                   {"wall_time_s", s.wall_time_s}};
+}
 
-  const auto t_sim = std::chrono::steady_clock::now();
-  const nlohmann::json degradation = run_degradation_study(o.out, o.quick);
-
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+// The study's record head: the bed, the shipped step, the default variant's figures.
+nlohmann::json stability_record(const StudyOptions& o, const BedSpec& spec, const SceneDef& bed, double shipped_dt,
+                                const nlohmann::json& def) {
   nlohmann::json out;
   out["study"] = "stability";
   out["quick"] = o.quick;
@@ -166,6 +144,37 @@ void run_stability_study(const StudyOptions& o) {
   out["measured_blowup_dt_s"] = def["measured_blowup_dt_s"];
   out["measured_stable_dt_s"] = def["measured_stable_dt_s"];
   out["shipped_dt_margin"] = def["measured_blowup_dt_s"].get<double>() / shipped_dt;
+  return out;
+}
+
+}  // namespace
+
+void run_stability_study(const StudyOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  fs::create_directories(o.out);
+  omp_set_num_threads(1);  // a few hundred disks: one thread is fastest and leaves a core free
+  const BedSpec spec = bed_spec(o.quick);
+  const SceneDef bed = stability_bed(spec);
+  const double shipped_dt = default_scene().numerics.dt_s;
+
+  nlohmann::json variants = nlohmann::json::array();
+  std::ostringstream csv, samples;
+  csv << "variant,damping,integrator,predicted_critical_dt_s,predicted_packed_dt_s,measured_stable_dt_s,"
+         "measured_blowup_dt_s,measured_over_predicted,probes,wall_time_s\n";
+  samples << "variant,dt_s,dt_over_predicted,tripped,steps,wall_time_s\n";
+  for (const Variant& v : kVariants) variants.push_back(probe_variant(bed, v, spec, csv, samples));
+  const nlohmann::json def = variants.front();
+  write_file_atomic(o.out / "stability.csv", csv.str());
+  write_file_atomic(o.out / "stability_probes.csv", samples.str());
+  run_plot_script("study_stability.py", {(o.out / "stability.csv").string(), (o.out / "stability_probes.csv").string(),
+                                         (o.out / "stability_dt_measured_vs_predicted.png").string(),
+                                         (o.out / "stability_dt_sweep.png").string(), fmt(shipped_dt)});
+
+  const auto t_sim = std::chrono::steady_clock::now();
+  const nlohmann::json degradation = run_degradation_study(o.out, o.quick);
+
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::json out = stability_record(o, spec, bed, shipped_dt, def);
   out["variants"] = variants;
   out["analysis_degradation"] = degradation;
   out["wall_time_s"] = wall;

@@ -107,25 +107,36 @@ void progress(const SweepOptions& o, std::size_t done, std::size_t failed, std::
   std::fflush(stderr);
 }
 
-SweepOutcome run_local(const SweepPlan& plan, const SweepOptions& o, const std::vector<Job>& mine, const fs::path& cache) {
-  SweepOutcome out;
-  out.total = mine.size();
+// True (and counted in `out`) for a run this sweep leaves alone: finished, or failed without
+// --retry-failed.
+bool skip_run(const fs::path& dir, const SweepOptions& o, SweepOutcome& out) {
+  const auto state = run_state(dir);
+  if (state == RunState::Pending || (state == RunState::Failed && o.retry_failed)) return false;
+  ++out.skipped;
+  (state == RunState::Done ? out.done : out.failed) += 1;
+  // A finished run may hold a temporary of a process killed while it was dying (see run_lock.hpp).
+  if (state == RunState::Done) remove_stale_temps(dir, true);
+  return true;
+}
+
+// The runs still to do, those that build a bed first (the longest) at the front.
+std::vector<Job> run_queue(const std::vector<Job>& mine, const SweepOptions& o, SweepOutcome& out) {
   std::vector<Job> todo;
   std::vector<bool> needs_bed;
   for (const auto& job : mine) {
-    const auto state = run_state(o.out / "runs" / job.run->id);
-    if (state == RunState::Done || (state == RunState::Failed && !o.retry_failed)) {
-      ++out.skipped;
-      (state == RunState::Done ? out.done : out.failed) += 1;
-      // A finished run may hold a temporary of a process killed while it was dying (see run_lock.hpp).
-      if (state == RunState::Done) remove_stale_temps(o.out / "runs" / job.run->id, true);
-    } else {
-      todo.push_back(job);
-      needs_bed.push_back(!fs::exists(job.bed_file));
-    }
+    if (skip_run(o.out / "runs" / job.run->id, o, out)) continue;
+    todo.push_back(job);
+    needs_bed.push_back(!fs::exists(job.bed_file));
   }
   std::vector<Job> queue;
   for (std::size_t k : longest_first(needs_bed)) queue.push_back(todo[k]);
+  return queue;
+}
+
+SweepOutcome run_local(const SweepPlan& plan, const SweepOptions& o, const std::vector<Job>& mine, const fs::path& cache) {
+  SweepOutcome out;
+  out.total = mine.size();
+  std::vector<Job> queue = run_queue(mine, o, out);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int jobs = std::max(1, o.jobs);
   // --threads-per-run fixes every run's threads; otherwise the cores are re-shared among the runs
@@ -194,6 +205,50 @@ SweepOutcome run_local(const SweepPlan& plan, const SweepOptions& o, const std::
   return out;
 }
 
+#ifdef ROOTDEM_HAVE_MPI
+// Under MPI each rank runs its runs one after another in-process, with its own threads.
+SweepOutcome run_in_process(const SweepPlan& plan, const SweepOptions& o, const std::vector<Job>& mine, const fs::path& cache,
+                            int rank) {
+  SweepOutcome out;
+  out.total = mine.size();
+  for (const auto& job : mine) {
+    const fs::path dir = o.out / "runs" / job.run->id;
+    if (skip_run(dir, o, out)) continue;
+    SimulateArgs args;
+    args.out = dir.string();
+    args.bed_cache_dir = cache.string();
+    args.render = o.render;
+    args.quiet = true;
+    args.threads = o.threads_per_job;
+    if (fs::exists(dir / "checkpoint.rdck")) {
+      args.resume = true;
+    } else {
+      args.scene = plan.scene.string();
+      for (const auto& a : plan.assignments(*job.run)) args.overrides.push_back(a.key + "=" + a.value);
+    }
+    try {
+      run_simulate(args);
+      ++out.done;
+    } catch (const std::exception& e) {
+      ++out.failed;
+      std::fprintf(stderr, "rank %d: run %s failed: %s\n", rank, job.run->id.c_str(), e.what());
+    }
+  }
+  return out;
+}
+#endif
+
+SweepOutcome gathered_outcome(const SweepPlan& plan, const SweepOptions& o) {
+  write_sweep_table(plan, o.out);
+  SweepOutcome out;
+  out.total = plan.runs.size();
+  for (const auto& r : plan.runs) {
+    const auto s = run_state(o.out / "runs" / r.id);
+    (s == RunState::Done ? out.done : s == RunState::Failed ? out.failed : out.pending) += 1;
+  }
+  return out;
+}
+
 }  // namespace
 
 bool launched_under_mpi() {
@@ -208,16 +263,7 @@ SweepOutcome run_sweep(const SweepPlan& plan, const SweepOptions& o) {
                      ": allowed I/N with 0 <= I < N");
   fs::create_directories(o.out / "runs");
   const fs::path cache = o.bed_cache_dir.empty() ? default_bed_cache_dir() : fs::path(o.bed_cache_dir);
-  if (o.gather_only) {
-    write_sweep_table(plan, o.out);
-    SweepOutcome out;
-    out.total = plan.runs.size();
-    for (const auto& r : plan.runs) {
-      const auto s = run_state(o.out / "runs" / r.id);
-      (s == RunState::Done ? out.done : s == RunState::Failed ? out.failed : out.pending) += 1;
-    }
-    return out;
-  }
+  if (o.gather_only) return gathered_outcome(plan, o);
   int rank = 0, size = 1;
   const bool mpi = launched_under_mpi();
 #ifdef ROOTDEM_HAVE_MPI
@@ -242,36 +288,7 @@ SweepOutcome run_sweep(const SweepPlan& plan, const SweepOptions& o) {
     out = run_local(plan, o, mine, cache);
   } else {
 #ifdef ROOTDEM_HAVE_MPI
-    // Under MPI each rank runs its runs one after another in-process, with its own threads.
-    out.total = mine.size();
-    for (const auto& job : mine) {
-      const fs::path dir = o.out / "runs" / job.run->id;
-      const auto state = run_state(dir);
-      if (state == RunState::Done || (state == RunState::Failed && !o.retry_failed)) {
-        (state == RunState::Done ? out.done : out.failed) += 1;
-        ++out.skipped;
-        continue;
-      }
-      SimulateArgs args;
-      args.out = dir.string();
-      args.bed_cache_dir = cache.string();
-      args.render = o.render;
-      args.quiet = true;
-      args.threads = o.threads_per_job;
-      if (fs::exists(dir / "checkpoint.rdck")) {
-        args.resume = true;
-      } else {
-        args.scene = plan.scene.string();
-        for (const auto& a : plan.assignments(*job.run)) args.overrides.push_back(a.key + "=" + a.value);
-      }
-      try {
-        run_simulate(args);
-        ++out.done;
-      } catch (const std::exception& e) {
-        ++out.failed;
-        std::fprintf(stderr, "rank %d: run %s failed: %s\n", rank, job.run->id.c_str(), e.what());
-      }
-    }
+    out = run_in_process(plan, o, mine, cache, rank);
     long counts[2] = {static_cast<long>(out.done), static_cast<long>(out.failed)};
     long totals[2] = {0, 0};
     MPI_Allreduce(counts, totals, 2, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
