@@ -4,11 +4,13 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
-#include "app/scene_stability.hpp"
+#include "workflow/scene_stability.hpp"
 #include "common/atomic_file.hpp"
 #include "sim/scene_toml.hpp"
 
 namespace rootdem::cli {
+
+using namespace rootdem::workflow;
 
 namespace {
 
@@ -18,11 +20,6 @@ struct CheckArgs {
   bool all_modes = false;
   std::string json;
 };
-
-const char* integrator_name(Integrator i) { return i == Integrator::Leapfrog ? "leapfrog" : "verlet_predicted"; }
-const char* damping_name(DampingRule d) {
-  return d == DampingRule::Table ? "table" : d == DampingRule::LighterMass ? "lighter_mass" : "pair_critical";
-}
 
 void run_check(const CheckArgs& a) {
   std::vector<SceneOverride> overrides;

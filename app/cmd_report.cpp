@@ -4,11 +4,13 @@
 #include <cstdio>
 
 #include "app/commands.hpp"
-#include "app/report_job.hpp"
+#include "workflow/report_job.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 
 namespace rootdem::cli {
+
+using namespace rootdem::workflow;
 
 void add_report_command(CLI::App& app) {
   auto o = std::make_shared<ReportOptions>();
@@ -33,7 +35,6 @@ void add_report_command(CLI::App& app) {
   cmd->add_flag("!--no-figures", o->figures, "Write the figures' data but draw no figure")->group("");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines");
   cmd->callback([o] {
-    remove_stale_temps(o->out, true);  // what a killed report left half-written
     const ReportOutcome r = run_report(*o);
     std::printf("report: %s\n", (o->out / "report.html").string().c_str());
     // The summary says which of "all evaluated checks passed", "failed", "inconclusive" and

@@ -1,6 +1,6 @@
 #include "tests/sim/bed_folder.hpp"
 
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 namespace rootdem::test {
 

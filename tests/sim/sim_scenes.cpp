@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "sim/scene_toml.hpp"
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 namespace rootdem::test {
 

@@ -17,7 +17,7 @@
 #include "sim/world_state_io.hpp"
 #include "tests/sim/bed_folder.hpp"
 #include "tests/sim/sim_scenes.hpp"
-#include "tests/sim/sim_test_support.hpp"
+#include "tests/support/small_worlds.hpp"
 
 namespace rootdem {
 namespace {
