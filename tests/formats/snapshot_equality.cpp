@@ -3,8 +3,19 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <vector>
 
 namespace rootdem::test {
+namespace {
+
+// Byte equality of two equally long record arrays; an empty vector's data() may be null, which
+// memcmp must not be given even for zero bytes.
+template <class Record>
+bool same_bytes(const std::vector<Record>& a, const std::vector<Record>& b) {
+  return a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Record)) == 0;
+}
+
+}  // namespace
 
 void expect_same_snapshot(const Snapshot& a, const Snapshot& b) {
   EXPECT_EQ(a.t_sim_s, b.t_sim_s);
@@ -18,11 +29,11 @@ void expect_same_snapshot(const Snapshot& a, const Snapshot& b) {
   EXPECT_EQ(a.root_chain, b.root_chain);
   ASSERT_EQ(a.disks.size(), b.disks.size());
   // The records have no padding, so byte equality is field equality.
-  EXPECT_EQ(std::memcmp(a.disks.data(), b.disks.data(), a.disks.size() * sizeof(SnapshotDisk)), 0);
+  EXPECT_TRUE(same_bytes(a.disks, b.disks));
   ASSERT_EQ(a.contacts.size(), b.contacts.size());
-  EXPECT_EQ(std::memcmp(a.contacts.data(), b.contacts.data(), a.contacts.size() * sizeof(SnapshotContact)), 0);
+  EXPECT_TRUE(same_bytes(a.contacts, b.contacts));
   ASSERT_EQ(a.root_bonds.size(), b.root_bonds.size());
-  EXPECT_EQ(std::memcmp(a.root_bonds.data(), b.root_bonds.data(), a.root_bonds.size() * sizeof(SnapshotBond)), 0);
+  EXPECT_TRUE(same_bytes(a.root_bonds, b.root_bonds));
 }
 
 }  // namespace rootdem::test
