@@ -91,13 +91,7 @@ nlohmann::json primary_root_summary(const an::Analysis& a) {
 }
 
 cv::Mat primary_root_overlay(const an::Analysis& a, int max_side_px) {
-  cv::Mat bgr;
-  if (a.images.image.channels() == 1) {
-    cv::cvtColor(a.images.image, bgr, cv::COLOR_GRAY2BGR);
-  } else {
-    bgr = a.images.image.clone();
-  }
-  bgr.convertTo(bgr, -1, 0.6, 0);
+  cv::Mat bgr = an::dimmed_bgr(a.images.image, 0.6);
   if (a.architecture.roots.empty()) return cropped_overlay(a, max_side_px);
   const cv::Point o = a.images.origin;
   const int stroke = std::max(1, std::max(bgr.cols, bgr.rows) / 800);
