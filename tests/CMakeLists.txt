@@ -1,5 +1,29 @@
 include(GoogleTest)
 # Each area has its own test executable; CTest sees every GoogleTest case.
+
+# One GoogleTest executable: its SOURCES, the LIBS it links besides GoogleTest's main, the CTest
+# LABELS and TIMEOUT of its cases, and SOURCE_DIR when it reads files of the source tree.
+function(rootdem_gtest_suite name)
+  cmake_parse_arguments(T "SOURCE_DIR" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  if(T_SOURCE_DIR)
+    target_compile_definitions(${name} PRIVATE ROOTDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  endif()
+  set(properties)
+  if(T_LABELS)
+    list(APPEND properties LABELS ${T_LABELS})
+  endif()
+  if(T_TIMEOUT)
+    list(APPEND properties TIMEOUT ${T_TIMEOUT})
+  endif()
+  if(properties)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
+
 add_subdirectory(support)
 add_subdirectory(common)
 add_subdirectory(sim)

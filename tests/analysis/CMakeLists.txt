@@ -1,6 +1,6 @@
 # Tests of the image-analysis library: exact fractals drawn by the tests, failure modes, and the
 # real photographs when the photo folder is present ($ROOTDEM_PHOTOS_DIR or ../shared/data/photos).
-add_executable(rootdem_analysis_tests
+rootdem_gtest_suite(rootdem_analysis_tests LABELS analysis LIBS rootdem_analysis rootdem_test_support SOURCES
   analyze_test.cpp
   box_count_test.cpp
   box_dimension_test.cpp
@@ -18,7 +18,5 @@ add_executable(rootdem_analysis_tests
   synthetic_scene.cpp
   trace_agreement_test.cpp
 )
-target_link_libraries(rootdem_analysis_tests PRIVATE rootdem_analysis rootdem_test_support GTest::gtest_main)
 target_compile_definitions(rootdem_analysis_tests PRIVATE
   ROOTDEM_DEFAULT_PHOTOS_DIR="${CMAKE_SOURCE_DIR}/../shared/data/photos")
-gtest_discover_tests(rootdem_analysis_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS analysis)

@@ -8,6 +8,7 @@ function(rootdem_command_test name)
   target_link_libraries(${name} PRIVATE rootdem_test_support GTest::gtest_main nlohmann_json::nlohmann_json ${T_LIBS})
   target_compile_definitions(${name} PRIVATE ROOTDEM_EXE="$<TARGET_FILE:rootdem>" ROOTDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(${name} rootdem)
+  # Passive waiting: the program's OpenMP threads and the test's own do not spin against each other.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT} ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endfunction()

@@ -1,7 +1,7 @@
 # tests for the file formats of states: snapshots (.snap v1 and v2), LAMMPS data files (and a real
 # `lmp` read_data/write_data round trip when LAMMPS is installed), VTK XML PolyData and CSV, the
 # snapshot's forces taken from small worlds, and a bed imported from a LAMMPS data file.
-add_executable(format_tests
+rootdem_gtest_suite(format_tests SOURCE_DIR LABELS formats TIMEOUT 120 LIBS rootdem_test_worlds SOURCES
   test_bed_import.cpp
   test_chain_load.cpp
   test_export_csv.cpp
@@ -13,6 +13,3 @@ add_executable(format_tests
   snapshot_equality.cpp
   test_vtp.cpp
 )
-target_link_libraries(format_tests PRIVATE rootdem_test_worlds GTest::gtest_main)
-target_compile_definitions(format_tests PRIVATE ROOTDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(format_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS formats TIMEOUT 120)

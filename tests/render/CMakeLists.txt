@@ -1,7 +1,8 @@
 # tests for render: geometry, colours and pixel layout without GL; masks, photos, files and the
 # `rootdem render` / `rootdem bench-render` commands through OSMesa (no display needed). The movie
 # has its own executable so the others do not load OpenCV's video I/O at start-up.
-add_executable(render_tests
+rootdem_gtest_suite(render_tests SOURCE_DIR LABELS render TIMEOUT 120
+                    LIBS rootdem_render rootdem_test_support nlohmann_json::nlohmann_json SOURCES
   test_frame_files.cpp
   test_force_view.cpp
   test_frame_renderer.cpp
@@ -13,12 +14,9 @@ add_executable(render_tests
   test_snapshot_roundtrip.cpp
   ${CMAKE_SOURCE_DIR}/tests/formats/snapshot_equality.cpp
 )
-target_link_libraries(render_tests PRIVATE rootdem_render rootdem_test_support nlohmann_json::nlohmann_json GTest::gtest_main)
 # The command tests run the real program.
 add_dependencies(render_tests rootdem)
-target_compile_definitions(render_tests PRIVATE ROOTDEM_EXE="$<TARGET_FILE:rootdem>" ROOTDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render TIMEOUT 120)
+target_compile_definitions(render_tests PRIVATE ROOTDEM_EXE="$<TARGET_FILE:rootdem>")
 
-add_executable(render_movie_tests test_movie.cpp)
-target_link_libraries(render_movie_tests PRIVATE rootdem_render_movie rootdem_test_support GTest::gtest_main)
-gtest_discover_tests(render_movie_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render TIMEOUT 120)
+rootdem_gtest_suite(render_movie_tests LABELS render TIMEOUT 120 LIBS rootdem_render_movie rootdem_test_support
+                    SOURCES test_movie.cpp)

@@ -1,4 +1,4 @@
-add_executable(sim_tests
+rootdem_gtest_suite(sim_tests SOURCE_DIR TIMEOUT 300 LIBS rootdem_test_worlds SOURCES
   test_bed_cache.cpp
   test_contact_law.cpp
   test_energy.cpp
@@ -19,13 +19,8 @@ add_executable(sim_tests
   bed_folder.cpp
   sim_scenes.cpp
 )
-target_link_libraries(sim_tests PRIVATE rootdem_test_worlds GTest::gtest_main)
-target_compile_definitions(sim_tests PRIVATE ROOTDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The paired equivalence test of sleeping soil (8 packings): label "ensemble", run by the Release
 # preset only (CMakePresets.json excludes the label from the sanitizer run).
-add_executable(sim_ensemble_tests test_sleeping_equivalence.cpp)
-target_link_libraries(sim_ensemble_tests PRIVATE rootdem_test_worlds GTest::gtest_main)
-target_compile_definitions(sim_ensemble_tests PRIVATE ROOTDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(sim_ensemble_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ensemble)
+rootdem_gtest_suite(sim_ensemble_tests SOURCE_DIR TIMEOUT 600 LABELS ensemble LIBS rootdem_test_worlds
+                    SOURCES test_sleeping_equivalence.cpp)
