@@ -2,7 +2,7 @@
 // The per-image JSON of `rootdem analyze` (DESIGN.md section 4). Numbers that do not exist are
 // null, never NaN; lengths in px always, in mm only with a scale, and "units" says which.
 #include <filesystem>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 
 #include "analysis/analyze.hpp"
 

@@ -1,7 +1,7 @@
 // rootdem bench-render: times off-screen drawing of the paper-sized bed (workflow/render_bench.hpp).
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 
 #include "app/commands.hpp"
 #include "app/render_threads.hpp"

@@ -1,7 +1,7 @@
 // rootdem check SCENE: validates a scene without running it and prints its critical time step.
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 
 #include "app/commands.hpp"
 #include "workflow/scene_stability.hpp"

@@ -2,7 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 
 #include "app/commands.hpp"
 #include "app/render_threads.hpp"

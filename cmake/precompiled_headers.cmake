@@ -7,7 +7,7 @@
 option(ROOTDEM_PCH "Precompile the heavy third-party headers (build time only; no result changes)" ON)
 
 set(ROOTDEM_PCH_STD_HEADERS <algorithm> <cmath> <cstdint> <filesystem> <fstream> <map> <sstream> <string> <vector>)
-set(ROOTDEM_PCH_IMAGE_HEADERS <opencv2/core.hpp> <opencv2/imgproc.hpp> <nlohmann/json.hpp>)
+set(ROOTDEM_PCH_IMAGE_HEADERS <opencv2/core.hpp> <opencv2/imgproc.hpp> ${CMAKE_SOURCE_DIR}/common/json.hpp)
 
 # Every target defined in `dir` and the directories below it.
 function(rootdem_targets_below dir out)

@@ -2,7 +2,7 @@
 // `rootdem bench-analysis`: times the image-analysis pipeline on a square photo (synthetic by
 // default, or a given photo scaled to that size) against the targets of issue 5: the whole
 // pipeline within 0.5 s and box counting within 50 ms on two cores.
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <string>
 
 namespace rootdem::workflow {

@@ -3,7 +3,7 @@
 // default), in particle-steps per second (the unit LAMMPS reports as atom-steps/s), with the time
 // of each step phase, the pair counts and, optionally, a consolidation from scratch and the growth.
 #include <cstdint>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <string>
 #include <vector>
 

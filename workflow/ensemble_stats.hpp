@@ -3,7 +3,7 @@
 // confidence interval (Student t, n − 1 degrees of freedom), the same for paired differences (one
 // difference per run, so what the runs share — their packing — cancels), and the decision "the
 // interval lies above a bound". Straight-line fits with a slope interval are analysis::fit_line.
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <optional>
 #include <vector>
 

@@ -7,7 +7,7 @@
 //    snapshot times.
 // Data go to DIR/data/force_chains/ (PNG crops, JSON) and figures are drawn by plot/report_*.py.
 #include <filesystem>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <string>
 
 namespace rootdem::workflow {

@@ -1,6 +1,6 @@
 #pragma once
 // What machine a figure was measured on (benchmarks and report provenance).
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 
 namespace rootdem::workflow {
 

@@ -1,7 +1,7 @@
 #include "workflow/penetrometer_simulate.hpp"
 
 #include <chrono>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <omp.h>
 
 #include "workflow/penetration_trend.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 // `rootdem bench-render`: times drawing and reading back the paper-sized bed (28,258 soil disks
 // plus a growing root) over many frames, PNG encoding apart, and watches resident memory for growth.
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <string>
 
 namespace rootdem::workflow {

@@ -9,7 +9,7 @@
 // case not run, --skip-check) or inconclusive (too few runs give the value, runs ended early).
 // A skipped check is never a pass.
 #include <array>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <optional>
 #include <string>
 #include <vector>

@@ -4,7 +4,7 @@
 // scene file's text and every override, so a finished run is reused exactly when it would come
 // out the same, and a changed scene or --quick never reuses a stale one.
 #include <filesystem>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <string>
 #include <vector>
 

@@ -2,7 +2,7 @@
 // The report's figures: C++ writes each figure's data as JSON into DIR/data/, then a plot script
 // (plot/report_*.py) draws DIR/figures/<name>.png with matplotlib.
 #include <filesystem>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <string>
 #include <vector>
 

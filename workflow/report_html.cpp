@@ -9,6 +9,35 @@ using nlohmann::json;
 
 namespace {
 
+// The page is written from whatever report.json holds: a part that a run or a skipped check left
+// out reads as null (shown as "–"), never as the undefined value of a missing key.
+const json& get(const json& j, const std::string& key) {
+  static const json none;
+  if (!j.is_object()) return none;
+  const auto it = j.find(key);
+  return it == j.end() ? none : *it;
+}
+
+template <class T>
+T value_or(const json& j, const std::string& key, T fallback) {
+  const json& v = get(j, key);
+  if (v.is_null()) return fallback;
+  try {
+    return v.get<T>();
+  } catch (const json::type_error&) {
+    return fallback;
+  }
+}
+
+std::string value_or(const json& j, const std::string& key, const char* fallback) {
+  return value_or<std::string>(j, key, fallback);
+}
+
+const json& item(const json& a, std::size_t i) {
+  static const json none;
+  return a.is_array() && i < a.size() ? a[i] : none;
+}
+
 std::string esc(const std::string& s) {
   std::string o;
   for (char c : s) {
@@ -31,11 +60,12 @@ std::string num(const json& v, int digits = 4) {
 std::string text(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
 
 std::string mean_ci(const json& s, int digits = 4) {
-  if (!s.is_object() || !s["mean"].is_number()) return "–";
-  std::string out = num(s["mean"], digits);
-  if (s["ci95"].is_array())
-    out += " ± " + num(json(0.5 * (s["ci95"][1].get<double>() - s["ci95"][0].get<double>())), digits);
-  return out + " (n = " + std::to_string(s["n"].get<int>()) + ")";
+  if (!s.is_object() || !get(s, "mean").is_number()) return "–";
+  std::string out = num(get(s, "mean"), digits);
+  const json& lo = item(get(s, "ci95"), 0);
+  const json& hi = item(get(s, "ci95"), 1);
+  if (lo.is_number() && hi.is_number()) out += " ± " + num(json(0.5 * (hi.get<double>() - lo.get<double>())), digits);
+  return out + " (n = " + std::to_string(value_or(s, "n", 0)) + ")";
 }
 
 const char* kStyle = R"(body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222;line-height:1.4}
@@ -51,26 +81,26 @@ void write_intro(std::ostringstream& h, const json& r) {
   h << "<h1>rootdem validation report</h1>\n<p>Reproduction of Nakashima et al., <em>A model of root elongation by "
        "dynamic contact interaction</em>: 2D DEM of a root growing through soil, rendered and measured with the same "
        "image analysis as photographs. Generated "
-    << esc(r.value("generated_utc", "")) << " in " << num(r["total_wall_time_s"], 0) << " s; cases <code>"
-    << esc(r.value("cases", "")) << "</code>, " << r.value("seeds", 0) << " seeds per case.</p>\n";
-  if (r.value("quick", false)) {
+    << esc(value_or(r, "generated_utc", "")) << " in " << num(get(r, "total_wall_time_s"), 0) << " s; cases <code>"
+    << esc(value_or(r, "cases", "")) << "</code>, " << value_or(r, "seeds", 0) << " seeds per case.</p>\n";
+  if (value_or(r, "quick", false)) {
     h << "<p><strong>Quick mode</strong> (for CI): a coarser, shorter run of the same scenes: a bed half the "
          "paper's width (100 mm, 14,129 disks, same depth) settled for 0.5 s instead of 1.0 s, "
          "and five frames instead of Table 2's sixteen; growth keeps the paper's 0.20 s. Overrides: <code>";
-    for (const auto& o : r["overrides"]) h << esc(o.get<std::string>()) << " ";
+    for (const auto& o : get(r, "overrides")) h << esc(o.get<std::string>()) << " ";
     h << "</code>. The narrow box's side walls are 50 mm from "
          "the root: the figures are indicative only.</p>\n";
-  } else if (!r["overrides"].empty()) {
+  } else if (!get(r, "overrides").empty()) {
     h << "<p>Overrides: <code>";
-    for (const auto& o : r["overrides"]) h << esc(o.get<std::string>()) << " ";
+    for (const auto& o : get(r, "overrides")) h << esc(o.get<std::string>()) << " ";
     h << "</code></p>\n";
   }
 }
 
 // The verdict and every check, by kind; the photo pipeline per root.
 void write_checks(std::ostringstream& h, const json& r) {
-  h << "<h2>Verdict: " << esc(r.value("verdict", "")) << "</h2>\n<p><strong>" << esc(r.value("summary", ""))
-    << "</strong> (exit status " << r.value("exit_status", -1) << "). Validation checks decide on the ensemble's 95 % "
+  h << "<h2>Verdict: " << esc(value_or(r, "verdict", "")) << "</h2>\n<p><strong>" << esc(value_or(r, "summary", ""))
+    << "</strong> (exit status " << value_or(r, "exit_status", -1) << "). Validation checks decide on the ensemble's 95 % "
        "confidence interval; each fails a deliberately wrong variant in the test suite (its negative control). "
        "A skipped check is never a pass: it is either not requested or inconclusive.</p>\n";
   for (const char* kind : {"validation", "consistency", "calibrated"}) {
@@ -80,54 +110,54 @@ void write_checks(std::ostringstream& h, const json& r) {
                                                             : "Consistency (internal agreement)")
       << "</h3>\n<table><tr><th>name</th><th>value</th><th>95 % CI</th><th>n</th><th>" << (cal ? "target" : "accepted")
       << "</th><th>margin</th><th>result</th><th>paper</th><th>what</th></tr>\n";
-    for (const auto& c : r["checks"]) {
-      if (c.value("kind", "") != kind) continue;
-      const bool skip = c.value("skipped", false);
-      const bool pass = c["passed"].is_boolean() && c["passed"].get<bool>();
+    for (const auto& c : get(r, "checks")) {
+      if (value_or(c, "kind", "") != kind) continue;
+      const bool skip = value_or(c, "skipped", false);
+      const bool pass = get(c, "passed").is_boolean() && get(c, "passed").get<bool>();
       std::string accepted;
-      const std::string cmp = c.value("comparison", "");
-      if (cal && c.contains("target")) accepted = num(c["target"][0], 1) + " to " + num(c["target"][1], 1);
-      else if (cmp.rfind("ci95 low >", 0) == 0) accepted = "CI above " + num(c["expected"]);
-      else if (cmp.rfind("ci95 within", 0) == 0) accepted = "CI within " + num(c["expected"]) + " ± " + num(c["tolerance"]);
-      else if (cmp.rfind("value within", 0) == 0) accepted = num(c["expected"]) + " ± " + num(c["tolerance"]);
-      else accepted = "≤ " + num(c["expected"]);
-      const std::string ci = c["ci95"].is_array() ? "[" + num(c["ci95"][0], 5) + ", " + num(c["ci95"][1], 5) + "]" : "–";
-      const std::string result = skip ? (c.value("inconclusive", false) ? "inconclusive: " : "not requested: ") + esc(c.value("skip_reason", ""))
+      const std::string cmp = value_or(c, "comparison", "");
+      if (cal && c.contains("target")) accepted = num(item(get(c, "target"), 0), 1) + " to " + num(item(get(c, "target"), 1), 1);
+      else if (cmp.rfind("ci95 low >", 0) == 0) accepted = "CI above " + num(get(c, "expected"));
+      else if (cmp.rfind("ci95 within", 0) == 0) accepted = "CI within " + num(get(c, "expected")) + " ± " + num(get(c, "tolerance"));
+      else if (cmp.rfind("value within", 0) == 0) accepted = num(get(c, "expected")) + " ± " + num(get(c, "tolerance"));
+      else accepted = "≤ " + num(get(c, "expected"));
+      const std::string ci = get(c, "ci95").is_array() ? "[" + num(item(get(c, "ci95"), 0), 5) + ", " + num(item(get(c, "ci95"), 1), 5) + "]" : "–";
+      const std::string result = skip ? (value_or(c, "inconclusive", false) ? "inconclusive: " : "not requested: ") + esc(value_or(c, "skip_reason", ""))
                                  : cal ? "shown" : pass ? "pass" : "FAIL";
-      h << "<tr><td><code>" << esc(c.value("name", "")) << "</code></td><td>" << num(c["value"], 5) << "</td><td>" << ci
-        << "</td><td>" << c.value("n", 0) << "</td><td>" << accepted << "</td><td>" << num(c["margin"], 5) << "</td><td class=\""
+      h << "<tr><td><code>" << esc(value_or(c, "name", "")) << "</code></td><td>" << num(get(c, "value"), 5) << "</td><td>" << ci
+        << "</td><td>" << value_or(c, "n", 0) << "</td><td>" << accepted << "</td><td>" << num(get(c, "margin"), 5) << "</td><td class=\""
         << (skip ? "skip" : cal ? "skip" : pass ? "pass" : "fail") << "\">" << result << "</td><td>"
-        << (c.contains("paper") ? num(c["paper"]) : "–") << "</td><td>" << esc(c.value("description", ""));
-      if (c.contains("negative_control")) h << "<br><small>negative control: " << esc(c["negative_control"].get<std::string>()) << "</small>";
+        << (c.contains("paper") ? num(get(c, "paper")) : "–") << "</td><td>" << esc(value_or(c, "description", ""));
+      if (c.contains("negative_control")) h << "<br><small>negative control: " << esc(get(c, "negative_control").get<std::string>()) << "</small>";
       h << "</td></tr>\n";
     }
     h << "</table>\n";
   }
   if (r.contains("penetrometer")) {
-    const json& p = r["penetrometer"];
-    h << "<h3>Penetrometer</h3>\n<p>Probes driven at " << num(p["root_speed_mm_s"], 0)
+    const json& p = get(r, "penetrometer");
+    h << "<h3>Penetrometer</h3>\n<p>Probes driven at " << num(get(p, "root_speed_mm_s"), 0)
       << " mm/s (the roots' mean tip speed) through the uniform scene's beds, the same seeds as the roots. The growth "
-         "spring's largest push is " << num(p["growth_spring_max_force_N"], 3) << " N (" << num(p["growth_spring_end_force_N"], 3)
+         "spring's largest push is " << num(get(p, "growth_spring_max_force_N"), 3) << " N (" << num(get(p, "growth_spring_end_force_N"), 3)
       << " N left when an element completes).</p>\n<table><tr><th>probe</th><th>runs</th><th>depth slope of tip resistance (N/mm), mean [95 % CI]</th></tr>\n";
-    for (const auto& q : p["probes"]) {
-      const json& st = q["slopes"];
-      h << "<tr><td>" << esc(q.value("label", "")) << "</td><td>" << q.value("runs", 0) << "</td><td>" << num(st["mean"], 6);
-      if (st["ci95"].is_array()) h << " [" << num(st["ci95"][0], 6) << ", " << num(st["ci95"][1], 6) << "]";
+    for (const auto& q : get(p, "probes")) {
+      const json& st = get(q, "slopes");
+      h << "<tr><td>" << esc(value_or(q, "label", "")) << "</td><td>" << value_or(q, "runs", 0) << "</td><td>" << num(get(st, "mean"), 6);
+      if (get(st, "ci95").is_array()) h << " [" << num(item(get(st, "ci95"), 0), 6) << ", " << num(item(get(st, "ci95"), 1), 6) << "]";
       h << "</td></tr>\n";
     }
     h << "</table>\n";
     if (p.contains("ratio_to_cap_reaction")) {
-      const json& q = p["ratio_to_cap_reaction"];
-      h << "<p>Resistance of the standard probe over the root's cap reaction, per bed, mean over " << num(q["from_depth_mm"], 0)
-        << "–" << num(q["to_depth_mm"], 0) << " mm: " << mean_ci(q["stats"], 2) << "; for real roots "
-        << num(q["literature_range"][0], 0) << "–" << num(q["literature_range"][1], 0) << " (" << esc(q.value("literature", ""))
+      const json& q = get(p, "ratio_to_cap_reaction");
+      h << "<p>Resistance of the standard probe over the root's cap reaction, per bed, mean over " << num(get(q, "from_depth_mm"), 0)
+        << "–" << num(get(q, "to_depth_mm"), 0) << " mm: " << mean_ci(get(q, "stats"), 2) << "; for real roots "
+        << num(item(get(q, "literature_range"), 0), 0) << "–" << num(item(get(q, "literature_range"), 1), 0) << " (" << esc(value_or(q, "literature", ""))
         << ").</p>\n";
     }
   }
-  if (r.contains("photo_pipeline_vs_mask") && !r["photo_pipeline_vs_mask"]["runs"].empty()) {
+  if (r.contains("photo_pipeline_vs_mask") && !get(get(r, "photo_pipeline_vs_mask"), "runs").empty()) {
     h << "<p>Photo pipeline minus exact mask, per root:";
-    for (const auto& p : r["photo_pipeline_vs_mask"]["runs"])
-      h << " " << esc(p.value("case", "")) << " seed " << p.value("seed", 0) << ": " << num(p["difference"]) << ";";
+    for (const auto& p : get(get(r, "photo_pipeline_vs_mask"), "runs"))
+      h << " " << esc(value_or(p, "case", "")) << " seed " << value_or(p, "seed", 0) << ": " << num(get(p, "difference")) << ";";
     h << " (the check takes their mean, the pipelines' bias).</p>\n";
   }
 }
@@ -137,13 +167,13 @@ void write_dimensions(std::ostringstream& h, const json& r) {
   h << "<h2>Box-counting dimension D</h2>\n<p>Simulation: ensemble mean ± 95 % CI (Student t over seeds) of each "
        "final root's exact mask, thinned and box-counted; photographs: D ± 95 % CI of the fit. Paper values from "
        "Results 2 and Discussion 3.1.</p>\n<table><tr><th>root</th><th>source</th><th>D</th><th>paper</th></tr>\n";
-  for (const auto& row : r["dimension_table"]) {
+  for (const auto& row : get(r, "dimension_table")) {
     std::string d = mean_ci(row);
-    if (row.value("source", "") == "photo" && row["ci95"].is_array())
-      d = num(row["mean"]) + " [" + num(row["ci95"][0]) + ", " + num(row["ci95"][1]) + "]";
-    if (row.value("source", "") == "paper") d = "–";
-    h << "<tr><td>" << esc(row.value("what", "")) << "</td><td>" << esc(row.value("source", "")) << "</td><td>" << d
-      << "</td><td>" << num(row["paper"]) << "</td></tr>\n";
+    if (value_or(row, "source", "") == "photo" && get(row, "ci95").is_array())
+      d = num(get(row, "mean")) + " [" + num(item(get(row, "ci95"), 0)) + ", " + num(item(get(row, "ci95"), 1)) + "]";
+    if (value_or(row, "source", "") == "paper") d = "–";
+    h << "<tr><td>" << esc(value_or(row, "what", "")) << "</td><td>" << esc(value_or(row, "source", "")) << "</td><td>" << d
+      << "</td><td>" << num(get(row, "paper")) << "</td></tr>\n";
   }
   h << "</table>\n";
 
@@ -151,16 +181,16 @@ void write_dimensions(std::ostringstream& h, const json& r) {
     h << "<h2>Ensembles</h2>\n<table><tr><th>case</th><th>runs</th><th>root length (mm)</th><th>tip depth (mm)</th>"
          "<th>tip depth at 0.20 s (mm)</th><th>tortuosity top / bottom</th><th>cap-reaction slope (N/mm)</th>"
          "<th>wall time (s)</th></tr>\n";
-    for (auto it = r["ensembles"].begin(); it != r["ensembles"].end(); ++it) {
+    for (auto it = get(r, "ensembles").begin(); it != get(r, "ensembles").end(); ++it) {
       const json& e = *it;
-      const json& s = e["stats"];
+      const json& s = get(e, "stats");
       std::size_t reused = 0;
-      for (const auto& run : e["runs"]) reused += run.value("reused", false) ? 1 : 0;
-      h << "<tr><td>" << esc(it.key()) << "</td><td>" << e.value("finished", 0) << " of " << e["runs"].size()
-        << " finished (" << reused << " reused)</td><td>" << mean_ci(s["root_length_mm"], 1) << "</td><td>"
-        << mean_ci(s["tip_depth_mm"], 1) << "</td><td>" << mean_ci(s["tip_depth_at_0.20s_mm"], 1) << "</td><td>"
-        << mean_ci(s["tortuosity_top"], 3) << " / " << mean_ci(s["tortuosity_bottom"], 3) << "</td><td>"
-        << mean_ci(s["cap_reaction_depth_slope_N_per_mm"], 6) << "</td><td>" << num(e["wall_time_s"], 0) << "</td></tr>\n";
+      for (const auto& run : get(e, "runs")) reused += value_or(run, "reused", false) ? 1 : 0;
+      h << "<tr><td>" << esc(it.key()) << "</td><td>" << value_or(e, "finished", 0) << " of " << get(e, "runs").size()
+        << " finished (" << reused << " reused)</td><td>" << mean_ci(get(s, "root_length_mm"), 1) << "</td><td>"
+        << mean_ci(get(s, "tip_depth_mm"), 1) << "</td><td>" << mean_ci(get(s, "tip_depth_at_0.20s_mm"), 1) << "</td><td>"
+        << mean_ci(get(s, "tortuosity_top"), 3) << " / " << mean_ci(get(s, "tortuosity_bottom"), 3) << "</td><td>"
+        << mean_ci(get(s, "cap_reaction_depth_slope_N_per_mm"), 6) << "</td><td>" << num(get(e, "wall_time_s"), 0) << "</td></tr>\n";
     }
     h << "</table>\n<p>Each run's files (summary.json, timeseries.csv, root.csv, root.rsml, frames/) are in "
          "<code>ensembles/&lt;case&gt;/runs/&lt;id&gt;/</code>; <code>ensembles/&lt;case&gt;/sweep.csv</code> tabulates them.</p>\n";
@@ -170,36 +200,36 @@ void write_dimensions(std::ostringstream& h, const json& r) {
 // The figures, then the studies' charts and numbers.
 void write_figures(std::ostringstream& h, const json& r) {
   h << "<h2>Figures</h2>\n";
-  for (const auto& f : r["figures"])
-    h << "<figure><img src=\"" << esc(f.value("file", "")) << "\" alt=\"" << esc(f.value("file", "")) << "\"><figcaption>"
-      << esc(f.value("caption", "")) << "</figcaption></figure>\n";
+  for (const auto& f : get(r, "figures"))
+    h << "<figure><img src=\"" << esc(value_or(f, "file", "")) << "\" alt=\"" << esc(value_or(f, "file", "")) << "\"><figcaption>"
+      << esc(value_or(f, "caption", "")) << "</figcaption></figure>\n";
 
-  if (!r["photos"].empty()) {
+  if (!get(r, "photos").empty()) {
     h << "<h2>Photographs</h2>\n<table><tr><th>image</th><th>D [95 % CI]</th><th>hand-trace D</th><th>length</th><th>status</th></tr>\n";
-    for (const auto& p : r["photos"]) {
+    for (const auto& p : get(r, "photos")) {
       std::string d = "–";
-      if (p["fractal_dimension"].is_number())
-        d = num(p["fractal_dimension"]) + " [" + num(p["fractal_dimension_ci95"][0]) + ", " + num(p["fractal_dimension_ci95"][1]) + "]";
-      const std::string len = p["length_mm"].is_number() ? num(p["length_mm"], 1) + " mm" : num(p["length_px"], 0) + " px";
-      h << "<tr><td>" << esc(p.value("image", "")) << "</td><td>" << d << "</td><td>"
-        << (p.contains("trace_fractal_dimension") ? num(p["trace_fractal_dimension"]) : "–") << "</td><td>" << len
-        << "</td><td>" << esc(p.value("status", "")) << "</td></tr>\n";
+      if (get(p, "fractal_dimension").is_number())
+        d = num(get(p, "fractal_dimension")) + " [" + num(item(get(p, "fractal_dimension_ci95"), 0)) + ", " + num(item(get(p, "fractal_dimension_ci95"), 1)) + "]";
+      const std::string len = get(p, "length_mm").is_number() ? num(get(p, "length_mm"), 1) + " mm" : num(get(p, "length_px"), 0) + " px";
+      h << "<tr><td>" << esc(value_or(p, "image", "")) << "</td><td>" << d << "</td><td>"
+        << (p.contains("trace_fractal_dimension") ? num(get(p, "trace_fractal_dimension")) : "–") << "</td><td>" << len
+        << "</td><td>" << esc(value_or(p, "status", "")) << "</td></tr>\n";
     }
     h << "</table>\n";
   }
 
   if (r.contains("studies")) {
-    const json& s = r["studies"];
-    h << "<h2>Studies</h2>\n<p>From <code>" << esc(s.value("dir", "")) << "</code> (written by <code>rootdem study</code>).</p>\n";
+    const json& s = get(r, "studies");
+    h << "<h2>Studies</h2>\n<p>From <code>" << esc(value_or(s, "dir", "")) << "</code> (written by <code>rootdem study</code>).</p>\n";
     for (const char* k : {"stability", "speed_accuracy"})
       if (s.contains(k)) {
         h << "<h3>" << k << ".json</h3>\n<table>";
-        for (auto it = s[k]["headline"].begin(); it != s[k]["headline"].end(); ++it)
+        for (auto it = get(get(s, k), "headline").begin(); it != get(get(s, k), "headline").end(); ++it)
           h << "<tr><td><code>" << esc(it.key()) << "</code></td><td>" << esc(text(*it)) << "</td></tr>";
         h << "</table>\n";
       }
-    for (const auto& f : s["figures"])
-      h << "<figure><img src=\"" << esc(f.value("file", "")) << "\"><figcaption>" << esc(f.value("caption", ""))
+    for (const auto& f : get(s, "figures"))
+      h << "<figure><img src=\"" << esc(value_or(f, "file", "")) << "\"><figcaption>" << esc(value_or(f, "caption", ""))
         << "</figcaption></figure>\n";
   }
 }
@@ -207,20 +237,20 @@ void write_figures(std::ostringstream& h, const json& r) {
 // Versions, machine, scenes and the wall time of each stage.
 void write_provenance(std::ostringstream& h, const json& r) {
   h << "<h2>Provenance</h2>\n<table>";
-  const json& p = r["provenance"];
-  h << "<tr><td>rootdem</td><td>" << esc(p.value("rootdem_version", "")) << " (" << esc(p.value("rootdem_commit", ""))
+  const json& p = get(r, "provenance");
+  h << "<tr><td>rootdem</td><td>" << esc(value_or(p, "rootdem_version", "")) << " (" << esc(value_or(p, "rootdem_commit", ""))
     << ")</td></tr>";
-  for (auto it = p["libraries"].begin(); it != p["libraries"].end(); ++it)
+  for (auto it = get(p, "libraries").begin(); it != get(p, "libraries").end(); ++it)
     h << "<tr><td>" << esc(it.key()) << "</td><td>" << esc(text(*it)) << "</td></tr>";
-  for (auto it = p["machine"].begin(); it != p["machine"].end(); ++it)
+  for (auto it = get(p, "machine").begin(); it != get(p, "machine").end(); ++it)
     h << "<tr><td>machine " << esc(it.key()) << "</td><td>" << esc(text(*it)) << "</td></tr>";
   if (r.contains("scenes"))
-    for (auto it = r["scenes"].begin(); it != r["scenes"].end(); ++it)
+    for (auto it = get(r, "scenes").begin(); it != get(r, "scenes").end(); ++it)
       h << "<tr><td>scene " << esc(it.key()) << "</td><td><code>" << esc(it->value("path", "")) << "</code> (fnv1a64 "
-        << esc(it->value("fnv1a64", "")) << "), seeds 1–" << r.value("seeds", 0) << "</td></tr>";
+        << esc(it->value("fnv1a64", "")) << "), seeds 1–" << value_or(r, "seeds", 0) << "</td></tr>";
   h << "</table>\n<h3>Wall time of each stage</h3>\n<table>";
-  for (const auto& s : r["stages"])
-    h << "<tr><td>" << esc(s.value("stage", "")) << "</td><td>" << num(s["wall_time_s"], 1) << " s</td></tr>";
+  for (const auto& s : get(r, "stages"))
+    h << "<tr><td>" << esc(value_or(s, "stage", "")) << "</td><td>" << num(get(s, "wall_time_s"), 1) << " s</td></tr>";
   h << "</table>\n<p>Everything above is also in <code>report.json</code>.</p>\n</body></html>\n";
 }
 

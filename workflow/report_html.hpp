@@ -1,6 +1,6 @@
 #pragma once
 // report.html from report.json's content: readable offline, figures beside it (figures/*.png).
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <string>
 
 namespace rootdem::workflow {

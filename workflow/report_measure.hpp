@@ -4,7 +4,7 @@
 // windows, the cap-reaction trend, where it stalled, and the photo pipeline against the exact mask
 // on its photo-like frame. One function per run, so the checks see plain numbers (RootRun).
 #include <filesystem>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <optional>
 #include <string>
 #include <vector>

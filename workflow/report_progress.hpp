@@ -4,7 +4,7 @@
 // for report.json.
 #include <chrono>
 #include <cstdio>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <string>
 
 namespace rootdem::workflow {

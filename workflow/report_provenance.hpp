@@ -1,6 +1,6 @@
 #pragma once
 // Where a report's numbers came from: program version and commit, library versions, machine.
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <string>
 
 namespace rootdem::workflow {

@@ -2,7 +2,7 @@
 // `rootdem render`: re-renders a finished run's saved snapshots (RUN/snapshots/*.snap) into
 // frames, so figures can be redone at another scale or view without re-simulating.
 #include <functional>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <optional>
 #include <string>
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <omp.h>
 
 #include "workflow/root_geometry.hpp"

@@ -2,7 +2,7 @@
 // summary.json of a run (DESIGN.md §4): the headline results, the cost, and how they were made.
 #include <chrono>
 #include <filesystem>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <optional>
 #include <string>
 

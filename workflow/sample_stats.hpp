@@ -1,7 +1,7 @@
 #pragma once
 // Summaries of a sample of measurements (timings, sizes): the median and the benchmark's
 // mean / median / 95th percentile / extremes. Ensemble means with intervals are ensemble_stats.hpp.
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <vector>
 
 namespace rootdem::workflow {

@@ -5,7 +5,7 @@
 // is its primary root, as in the paper, which compares the model root with a primary root.
 // `rootdem compare` makes it alone; the report makes it for the first photograph given.
 #include <filesystem>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <string>
 
 #include "workflow/root_measure.hpp"

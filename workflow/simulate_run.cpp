@@ -2,7 +2,7 @@
 // grow, write the run files), as `rootdem simulate`, `sweep` and `report` run it.
 #include <chrono>
 #include <fstream>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <sstream>
 
 #include "workflow/penetrometer_simulate.hpp"

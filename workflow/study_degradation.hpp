@@ -5,7 +5,7 @@
 // segmentation (overlap with the true mask), thinning (skeleton length), box counting (|ΔD| against
 // the clean image) — and whether `status` said "unreliable" before |ΔD| passed 0.05.
 #include <filesystem>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 
 namespace rootdem::workflow {
 

@@ -2,7 +2,7 @@
 // What every study (`rootdem study stability|speed-accuracy|flexibility`) is asked, and the head
 // of the JSON record each writes.
 #include <filesystem>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <string>
 #include <utility>
 #include <vector>

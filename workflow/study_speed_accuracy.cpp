@@ -7,7 +7,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <sstream>
 
 #include <gsl/gsl_cdf.h>

@@ -2,7 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <omp.h>
 #include <sstream>
 

@@ -1,7 +1,7 @@
 #include "workflow/sweep_guard.hpp"
 
 #include <cstdlib>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 
 #include "workflow/sweep_runner.hpp"
 #include "workflow/sweep_table.hpp"

@@ -12,7 +12,7 @@
 #include <unistd.h>
 
 #include <fstream>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"

@@ -1,7 +1,7 @@
 #include "workflow/sweep_table.hpp"
 
 #include <fstream>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <sstream>
 
 #include "common/atomic_file.hpp"

@@ -13,7 +13,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <string>
 #include <vector>
 

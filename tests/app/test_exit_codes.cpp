@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
 

@@ -5,7 +5,7 @@
 
 #include <chrono>
 #include <fstream>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 
 #include "tests/support/rootdem_command.hpp"
 

@@ -6,7 +6,7 @@
 // cannot tell a scientist anything.
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 
 #include "tests/support/rootdem_command.hpp"
 

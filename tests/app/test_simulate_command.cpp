@@ -3,7 +3,7 @@
 #include <chrono>
 #include <csignal>
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <pugixml.hpp>
 #include <sys/wait.h>
 #include <thread>

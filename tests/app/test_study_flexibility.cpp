@@ -2,7 +2,7 @@
 // fit and the drive verdict (label ensemble: Release build only).
 #include <filesystem>
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 
 #include "tests/support/rootdem_command.hpp"
 

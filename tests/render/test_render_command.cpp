@@ -4,7 +4,7 @@
 
 #include <cstdio>
 #include <fstream>
-#include <nlohmann/json.hpp>
+#include "common/json.hpp"
 #include <opencv2/imgcodecs.hpp>
 #include <sys/wait.h>
 

@@ -6,6 +6,7 @@ rootdem_gtest_suite(workflow_tests LABELS workflow TIMEOUT 300 LIBS rootdem_work
   study_flexibility_fit_test.cpp
   study_pareto_test.cpp
   test_force_figures.cpp
+  test_report_html.cpp
   test_report_pipeline_control.cpp
   test_report_stats.cpp
   test_root_measures.cpp
