@@ -68,6 +68,15 @@ cv::Mat stretch_to_8bit(const cv::Mat& image) {
   return out;
 }
 
+// BMP and PNM, the formats beside PNG, JPEG and TIFF that OpenCV decodes with its own code. Every
+// other signature is refused before any decoder sees it: OpenCV would hand it to each of its
+// codecs in turn, and some (GDCM's DICOM reader) abort the whole process on a malformed file
+// instead of reporting it (fuzz finding, tests/fuzz/regressions/image_decode).
+bool is_bmp_or_pnm(const std::vector<unsigned char>& b) {
+  if (b.size() < 2) return false;
+  return (b[0] == 'B' && b[1] == 'M') || (b[0] == 'P' && b[1] >= '1' && b[1] <= '6');
+}
+
 }  // namespace
 
 LoadedImage load_image(const fs::path& path, const ImageLimits& limits) {
@@ -82,6 +91,8 @@ LoadedImage load_image(const fs::path& path, const ImageLimits& limits) {
                        (header->format == "jpeg" ? "marker" : header->format == "png" ? "chunk" : "strip") + "), " +
                        kAllowed);
     loaded.px_per_mm = header->px_per_mm;
+  } else if (!is_bmp_or_pnm(bytes)) {
+    throw InputError(path.string() + ": not a readable image, " + kAllowed);
   }
   cv::Mat decoded;
   try {

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cstdio>
 #include "common/json.hpp"
-#include <omp.h>
 #include <sstream>
 
 #include "workflow/blowup_probe.hpp"
@@ -55,6 +54,9 @@ SceneDef stability_bed(const BedSpec& b) {
   s.box.generation_height_m = b.generation_height_mm * 1e-3;
   s.box.height_m = s.box.generation_height_m;
   s.sleep.enabled = false;
+  // A few hundred disks: one thread is fastest and leaves a core free. Set on the scene, so each
+  // world uses one thread without touching the process's OpenMP setting.
+  s.numerics.threads = 1;
   return s;
 }
 
@@ -152,7 +154,6 @@ nlohmann::json stability_record(const StudyOptions& o, const BedSpec& spec, cons
 void run_stability_study(const StudyOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   fs::create_directories(o.out);
-  omp_set_num_threads(1);  // a few hundred disks: one thread is fastest and leaves a core free
   const BedSpec spec = bed_spec(o.quick);
   const SceneDef bed = stability_bed(spec);
   const double shipped_dt = default_scene().numerics.dt_s;

@@ -1,6 +1,6 @@
 # Tests of the image-analysis library: exact fractals drawn by the tests, failure modes, and the
 # real photographs when the photo folder is present ($ROOTDEM_PHOTOS_DIR or ../shared/data/photos).
-rootdem_gtest_suite(rootdem_analysis_tests LABELS analysis LIBS rootdem_analysis rootdem_test_support SOURCES
+rootdem_gtest_suite(rootdem_analysis_tests SOURCE_DIR LABELS analysis LIBS rootdem_analysis rootdem_test_support SOURCES
   analyze_test.cpp
   box_count_test.cpp
   box_dimension_test.cpp

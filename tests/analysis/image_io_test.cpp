@@ -189,6 +189,25 @@ TEST(LoadImage, NonImageEmptyMissingAndDirectory) {
   expect_input_error(dir.path(), "is a directory");
 }
 
+// Fuzz finding (image_decode harness): a malformed DICOM file made OpenCV's GDCM decoder fail an
+// assertion and abort the process. Formats the analysis does not read never reach a decoder.
+TEST(LoadImage, UnreadFormatsAreRefusedBeforeAnyDecoderSeesThem) {
+  TempDir dir("io");
+  std::string dicom(128, '\0');
+  dicom += "DICM";
+  dicom += std::string("\x02\x00\x10\x00UI\xff\x7f", 10);
+  write_bytes(dir / "scan.dcm", dicom);
+  expect_input_error(dir / "scan.dcm", "not a readable image, allowed PNG, JPEG or TIFF");
+  write_bytes(dir / "fuzzed.png", read_bytes(std::filesystem::path(ROOTDEM_SOURCE_DIR) /
+                                             "tests/fuzz/regressions/image_decode/gdcm_assertion_abort"));
+  expect_input_error(dir / "fuzzed.png", "not a readable image, allowed PNG, JPEG or TIFF");
+  // BMP and PNM are still read.
+  write_bytes(dir / "grey.pgm", encode(".pgm", gradient(8, 6, CV_8U)));
+  EXPECT_EQ(load_image(dir / "grey.pgm").pixels.cols, 8);
+  write_bytes(dir / "colour.bmp", encode(".bmp", gradient(8, 6, CV_8UC1)));
+  EXPECT_EQ(load_image(dir / "colour.bmp").pixels.rows, 6);
+}
+
 TEST(MaskForeground, MidpointOfTheImagesRange) {
   cv::Mat m = (cv::Mat_<unsigned char>(1, 4) << 0, 1, 1, 0);
   EXPECT_EQ(cv::countNonZero(mask_foreground(m)), 2);
