@@ -120,8 +120,8 @@ std::string utc_date_now() {
 nlohmann::json run_dem_bench(const DemBenchOptions& a) {
   std::vector<SceneOverride> overrides;
   for (const auto& o : a.overrides) overrides.push_back(parse_override(o));
-  SceneDef scene = a.scene.empty() ? default_scene() : load_scene(a.scene, overrides);
-  if (a.scene.empty()) scene.source = "built-in paper scene";
+  // The built-in paper scene is an empty scene file: every key at its default, overrides applied.
+  SceneDef scene = a.scene.empty() ? parse_scene_text("", "built-in paper scene", overrides) : load_scene(a.scene, overrides);
   if (a.threads > 0) scene.numerics.threads = static_cast<std::uint32_t>(a.threads);
   require_stable(scene, scene_stability(scene));
   ProgressLine progress(a.quiet);

@@ -5,6 +5,7 @@ rootdem_gtest_suite(workflow_tests LABELS workflow TIMEOUT 300 LIBS rootdem_work
   study_blowup_test.cpp
   study_flexibility_fit_test.cpp
   study_pareto_test.cpp
+  test_dem_bench.cpp
   test_force_figures.cpp
   test_report_html.cpp
   test_report_pipeline_control.cpp
