@@ -19,7 +19,11 @@ echo "load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
 for s in $(seq 1 "$seeds"); do for d in $durations; do echo "$s $d"; done; done |
   xargs -P "$jobs" -n 2 sh -c '[ -s "$1/bed_s$3_d$4.json" ] || "$2" bench --scene experiments/scenes/paper_uniform.toml \
     --set scene.seed=$3 --set consolidation.duration_s=$4 --threads 1 --steps 1 --bed-cache "$1/beds" -q \
-    --out "$1/bed_s$3_d$4.json" > "$1/log_s$3_d$4.txt" 2>&1' _ "$work" "$rootdem"
+    --out "$1/bed_s$3_d$4.json" > "$1/log_s$3_d$4.txt" 2>&1' _ "$work" "$rootdem" || true
+# A duration whose bed is refused (e.g. still above the box top) is a result too: say which.
+for log in "$work"/log_s*_d*.txt; do
+  grep -q "error" "$log" && echo "refused: $(basename "$log" .txt): $(tail -n 1 "$log")"
+done
 out=experiments/bench/$(date +%Y-%m-%d)_consolidation_length.csv
 python3 experiments/bench/consolidation_length.py "$work"/bed_s*_d*.json --csv "$out"
 echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)"
