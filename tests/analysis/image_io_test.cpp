@@ -195,7 +195,7 @@ TEST(LoadImage, UnreadFormatsAreRefusedBeforeAnyDecoderSeesThem) {
   TempDir dir("io");
   std::string dicom(128, '\0');
   dicom += "DICM";
-  dicom += std::string("\x02\x00\x10\x00UI\xff\x7f", 10);
+  dicom += std::string("\x02\x00\x10\x00UI\xff\x7f", 8);
   write_bytes(dir / "scan.dcm", dicom);
   expect_input_error(dir / "scan.dcm", "not a readable image, allowed PNG, JPEG or TIFF");
   write_bytes(dir / "fuzzed.png", read_bytes(std::filesystem::path(ROOTDEM_SOURCE_DIR) /
