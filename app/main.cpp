@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <malloc.h>
 #include <new>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -62,9 +63,19 @@ void die_with_parent() {
   if (std::to_string(::getppid()) != parent) ::_exit(kEnvironment);  // the parent is already gone
 }
 
+// Large arrays from the heap, not each from its own mmap: glibc maps every allocation above its
+// threshold (128 KiB until the first such block is freed) at the same offset in a page, so the
+// simulator's per-element arrays (226 KiB each on the paper bed) all began 16 bytes into a page,
+// and a loop that streams ten of them at once conflicted with itself in the L1 cache: the
+// integration after an in-process consolidation ran at a quarter of the speed it has on a bed
+// loaded from the cache (experiments/bench/2026-12-17_array_placement.md). A process setting, so
+// it is made here, by the program, never by the libraries.
+void place_large_arrays_on_the_heap() { ::mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024); }
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  place_large_arrays_on_the_heap();
   die_with_parent();
   CLI::App app{"rootdem: 2D DEM of a root elongating through soil, rendered and measured"};
   app.require_subcommand(1);
