@@ -22,7 +22,7 @@ for s in $(seq 1 "$seeds"); do for d in $durations; do echo "$s $d"; done; done 
     --out "$1/bed_s$3_d$4.json" > "$1/log_s$3_d$4.txt" 2>&1' _ "$work" "$rootdem" || true
 # A duration whose bed is refused (e.g. still above the box top) is a result too: say which.
 for log in "$work"/log_s*_d*.txt; do
-  grep -q "error" "$log" && echo "refused: $(basename "$log" .txt): $(tail -n 1 "$log")"
+  if grep -q "error" "$log"; then echo "refused: $(basename "$log" .txt): $(tail -n 1 "$log")"; fi
 done
 out=experiments/bench/$(date +%Y-%m-%d)_consolidation_length.csv
 python3 experiments/bench/consolidation_length.py "$work"/bed_s*_d*.json --csv "$out"
