@@ -2,9 +2,9 @@ include(GoogleTest)
 # Each area has its own test executable; CTest sees every GoogleTest case.
 
 # One GoogleTest executable: its SOURCES, the LIBS it links besides GoogleTest's main, the CTest
-# LABELS and TIMEOUT of its cases, and SOURCE_DIR when it reads files of the source tree.
+# LABELS, TIMEOUT and ENVIRONMENT of its cases, and SOURCE_DIR when it reads files of the source tree.
 function(rootdem_gtest_suite name)
-  cmake_parse_arguments(T "SOURCE_DIR" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "SOURCE_DIR" "TIMEOUT" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   if(T_SOURCE_DIR)
@@ -16,6 +16,9 @@ function(rootdem_gtest_suite name)
   endif()
   if(T_TIMEOUT)
     list(APPEND properties TIMEOUT ${T_TIMEOUT})
+  endif()
+  if(T_ENVIRONMENT)
+    list(APPEND properties ENVIRONMENT "${T_ENVIRONMENT}")
   endif()
   if(properties)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})

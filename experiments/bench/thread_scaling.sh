@@ -4,13 +4,13 @@
 # A cache effect shows as a speed-up above 2 only for beds whose working set fits the two cores'
 # private caches when split but not one core's; a serial phase as a speed-up below 2 everywhere.
 # Writes experiments/bench/<date>_thread_scaling.csv; experiments/bench/thread_scaling.py tabulates it.
-# Usage: experiments/bench/thread_scaling.sh [STEPS] [COUNT...]   (default 2000; 2000 7000 28258 56000)
+# Usage: experiments/bench/thread_scaling.sh [STEPS] [COUNT...]   (default 2000; 2000 7000 14000 28258)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 steps=${1:-2000}
 shift || true
 counts=("$@")
-((${#counts[@]})) || counts=(2000 7000 28258 56000)
+((${#counts[@]})) || counts=(2000 7000 14000 28258)  # the paper's box holds no more than its own bed
 rootdem=build/release/app/rootdem
 [[ -x $rootdem ]] || scripts/build.sh release
 work=$(mktemp -d)

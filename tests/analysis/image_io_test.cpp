@@ -204,8 +204,8 @@ TEST(LoadImage, UnreadFormatsAreRefusedBeforeAnyDecoderSeesThem) {
   // BMP and PNM are still read.
   write_bytes(dir / "grey.pgm", encode(".pgm", gradient(8, 6, CV_8U)));
   EXPECT_EQ(load_image(dir / "grey.pgm").pixels.cols, 8);
-  write_bytes(dir / "colour.bmp", encode(".bmp", gradient(8, 6, CV_8UC1)));
-  EXPECT_EQ(load_image(dir / "colour.bmp").pixels.rows, 6);
+  write_bytes(dir / "grey.bmp", encode(".bmp", gradient(8, 6, CV_8UC1)));
+  EXPECT_EQ(load_image(dir / "grey.bmp").pixels.rows, 6);
 }
 
 TEST(MaskForeground, MidpointOfTheImagesRange) {

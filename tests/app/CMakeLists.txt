@@ -4,13 +4,11 @@
 # One test executable that runs the built program: SOURCES, extra LIBS, its CTest LABEL and TIMEOUT.
 function(rootdem_command_test name)
   cmake_parse_arguments(T "" "LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE rootdem_test_support GTest::gtest_main nlohmann_json::nlohmann_json ${T_LIBS})
-  target_compile_definitions(${name} PRIVATE ROOTDEM_EXE="$<TARGET_FILE:rootdem>" ROOTDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  add_dependencies(${name} rootdem)
   # Passive waiting: the program's OpenMP threads and the test's own do not spin against each other.
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT} ENVIRONMENT "OMP_WAIT_POLICY=passive")
+  rootdem_gtest_suite(${name} SOURCE_DIR LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT} ENVIRONMENT "OMP_WAIT_POLICY=passive"
+                      LIBS rootdem_test_support nlohmann_json::nlohmann_json ${T_LIBS} SOURCES ${T_SOURCES})
+  target_compile_definitions(${name} PRIVATE ROOTDEM_EXE="$<TARGET_FILE:rootdem>")
+  add_dependencies(${name} rootdem)
 endfunction()
 
 rootdem_command_test(app_tests LABEL app TIMEOUT 600
