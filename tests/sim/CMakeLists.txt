@@ -1,5 +1,6 @@
 rootdem_gtest_suite(sim_tests SOURCE_DIR TIMEOUT 300 LIBS rootdem_test_worlds SOURCES
   test_bed_cache.cpp
+  test_bed_rest.cpp
   test_contact_law.cpp
   test_energy.cpp
   test_fuzz_findings.cpp
