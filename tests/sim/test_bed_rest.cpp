@@ -2,7 +2,7 @@
 // pressed against a wall, or squeezed between larger ones, feel several stiff, critically damped
 // contacts at once; past a step their explicit update amplifies, and the no-tension joints bound
 // the growth, so they rattle in a limit cycle instead of blowing up. The single-contact limit that
-// `rootdem check` enforces does not see it (experiments/stability/2026-12-18_caged_disks.md).
+// `rootdem check` enforces does not see it (experiments/stability/2026-12-17_caged_disks.md).
 #include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
