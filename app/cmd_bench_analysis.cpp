@@ -1,5 +1,5 @@
 // `rootdem bench-analysis`: times the image-analysis pipeline on a 2048 x 2048 photo against the
-// targets of issue 5 (workflow/analysis_bench.hpp).
+// targets it reports (workflow/analysis_bench.cpp).
 #include <CLI/CLI.hpp>
 #include <iomanip>
 #include <iostream>
@@ -20,7 +20,8 @@ void print_summary(const nlohmann::json& report) {
   for (const auto& [stage, cold] : report["cold_ms"].items())
     std::cout << "  " << std::left << std::setw(22) << stage << " cold " << std::right << std::setw(8) << cold.get<double>()
               << " ms   warm median " << std::setw(8) << report["warm_median_ms"][stage].get<double>() << " ms\n";
-  std::cout << "  targets: pipeline <= 500 ms, box count <= 50 ms (warm): "
+  std::cout << std::setprecision(0) << "  targets: pipeline <= " << report["targets_ms"]["pipeline"].get<double>()
+            << " ms, box count <= " << report["targets_ms"]["box_count"].get<double>() << " ms (warm): "
             << (report["meets_targets_warm"].get<bool>() ? "met" : "missed") << "\n";
 }
 

@@ -163,12 +163,15 @@ nlohmann::json run_analysis_bench(const AnalysisBenchOptions& args) {
     report["cold_ms"][stage] = v.front();
     report["warm_median_ms"][stage] = median(std::vector<double>(v.begin() + 1, v.end()));
   }
-  report["targets_ms"] = {{"pipeline", 500}, {"box_count", 50}};
+  // Issue 13's target for the whole pipeline with its non-root filters on (it replaced the first
+  // 500 ms), and the foundation's for the box count alone; warm medians on one core.
+  constexpr double kPipelineTargetMs = 250, kBoxCountTargetMs = 50;
+  report["targets_ms"] = {{"pipeline", kPipelineTargetMs}, {"box_count", kBoxCountTargetMs}};
   report["note"] = "pipeline_cpu is CPU time summed over threads; wall times include waiting for cores";
   double load[3] = {0, 0, 0};
   if (getloadavg(load, 3) == 3) report["load_average_1min"] = load[0];
   const double pipeline = report["warm_median_ms"]["pipeline"], box = report["warm_median_ms"]["box_count"];
-  report["meets_targets_warm"] = pipeline <= 500 && box <= 50;
+  report["meets_targets_warm"] = pipeline <= kPipelineTargetMs && box <= kBoxCountTargetMs;
   return report;
 }
 
