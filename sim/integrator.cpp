@@ -35,6 +35,7 @@ double leapfrog_step(ParticleState& s, const ParticleProps& p, double dt, Displa
   const double* __restrict ii = p.inv_inertia.data();
   const double* __restrict x0 = ref.x_m->data();
   const double* __restrict y0 = ref.y_m->data();
+  const std::size_t tracked = ref.tracked;
   return for_each_max(set, [=](std::size_t i) {
     vx[i] += dt * fx[i] * im[i];
     vy[i] += dt * fy[i] * im[i];
@@ -42,7 +43,7 @@ double leapfrog_step(ParticleState& s, const ParticleProps& p, double dt, Displa
     x[i] += dt * vx[i];
     y[i] += dt * vy[i];
     const double dx = x[i] - x0[i], dy = y[i] - y0[i];
-    return dx * dx + dy * dy;
+    return i < tracked ? dx * dx + dy * dy : 0.0;
   });
 }
 
@@ -66,7 +67,7 @@ double verlet_drift(ParticleState& s, const ParticleProps& p, double dt, Displac
     s.vy[i] = hvy[i] + h * ay;
     s.w[i] = hw[i] + h * aw;
     const double dx = s.x[i] - (*ref.x_m)[i], dy = s.y[i] - (*ref.y_m)[i];
-    return dx * dx + dy * dy;
+    return i < ref.tracked ? dx * dx + dy * dy : 0.0;
   });
 }
 

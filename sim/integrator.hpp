@@ -14,6 +14,9 @@ namespace rootdem {
 struct DisplacementRef {
   const std::vector<double>* x_m;  // positions at the last neighbour rebuild
   const std::vector<double>* y_m;
+  // Only elements [0, tracked) count: the soil, the only elements in the neighbour list. The root
+  // keeps its own contact list and checks its own displacement (RootModel::add_forces).
+  std::size_t tracked;
 };
 
 // The elements to advance: all of them, or only those listed (awake elements).

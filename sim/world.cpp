@@ -138,9 +138,13 @@ double World::adapted_skin() const {
   return std::clamp(wanted, num.skin_m, num.max_skin_m);
 }
 
-void World::maybe_rebuild() {
+bool World::rebuild_pending() const {
   // Two elements may approach each other by the sum of their displacements.
-  if (!rebuild_requested_ && 2.0 * std::sqrt(max_disp2_) < skin_m_) return;
+  return rebuild_requested_ || 2.0 * std::sqrt(max_disp2_) >= skin_m_;
+}
+
+void World::maybe_rebuild() {
+  if (!rebuild_pending()) return;
   ScopedPhase timed(timers_, StepPhase::Rebuild);
   const auto& num = scene_.numerics;
   skin_m_ = adapted_skin();
@@ -216,7 +220,7 @@ void World::step() {
     maybe_rebuild();
     compute_forces();
     ScopedPhase timed(timers_, StepPhase::Integration);
-    max_disp2_ = std::max(max_disp2_, leapfrog_step(s, p, dt_s_, {&x_at_build_, &y_at_build_}, active_set()));
+    max_disp2_ = std::max(max_disp2_, leapfrog_step(s, p, dt_s_, {&x_at_build_, &y_at_build_, soil_count_}, active_set()));
   } else {
     if (!forces_valid_) {
       maybe_rebuild();
@@ -224,7 +228,7 @@ void World::step() {
     }
     {
       ScopedPhase timed(timers_, StepPhase::Integration);
-      max_disp2_ = std::max(max_disp2_, verlet_drift(s, p, dt_s_, {&x_at_build_, &y_at_build_}, active_set(),
+      max_disp2_ = std::max(max_disp2_, verlet_drift(s, p, dt_s_, {&x_at_build_, &y_at_build_, soil_count_}, active_set(),
                                                       half_vx_, half_vy_, half_w_));
     }
     maybe_rebuild();

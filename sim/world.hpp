@@ -81,6 +81,9 @@ class World {
   std::uint64_t steps() const { return steps_; }
   void set_steps(std::uint64_t s) { steps_ = s; }
   std::uint64_t rebuilds() const { return rebuilds_; }
+  // The next step starts with a rebuild: some soil element has moved half a skin since the last
+  // one (only then may a touching soil pair be missing from pairs()), or one was requested.
+  bool rebuild_pending() const;
   // Gravitational acceleration vector (m/s²); scenes give its magnitude, pointing down (−y).
   double gravity_x() const { return gravity_x_; }
   double gravity_y() const { return gravity_y_; }

@@ -93,9 +93,13 @@ TEST(Controls, RootWithoutSoilContactsIsALine) {
 TEST(Controls, CoilingRootIsNotALine) {
   // Positive control: without bending stiffness the chain of central springs buckles into coils
   // under the growth spring's push (experiments/coiling); within 0.05 s of growth the four roots
-  // reach tortuosity 4.6–7.9 (D − D_line +0.053 [0.015, 0.092] when this control was set).
+  // reached tortuosity 4.6–7.9 (D − D_line +0.053 [0.015, 0.092] when this control was set).
+  // Six runs, not four: when the soil list stopped counting the root's motion (2026-12-17) the
+  // trajectories changed bit by bit, and four runs gave differences of +0.25, +0.11, +0.064 and
+  // +0.074, all positive but with a t interval of [-0.015, +0.262] over four values. A control
+  // that one changed trajectory can flip has too few runs.
   const fs::path dir = test::temp_dir("ctl-coil");
-  const auto v = verdict_of(with(controls_report(dir / "out", "uniform"),
+  const auto v = verdict_of(with(controls_report(dir / "out", "uniform", 6),
                                  {"--set", "root.growth_reaction=\"neighbour\"", "--set", "root.anchor_mature=false",
                                   "--set", "root.bending_stiffness_N_m2=0.0", "--set", "growth.duration_s=0.05", "--set",
                                   "output.times_s=[0.0, 0.05]"}),
