@@ -163,8 +163,8 @@ nlohmann::json run_analysis_bench(const AnalysisBenchOptions& args) {
     report["cold_ms"][stage] = v.front();
     report["warm_median_ms"][stage] = median(std::vector<double>(v.begin() + 1, v.end()));
   }
-  // Issue 13's target for the whole pipeline with its non-root filters on (it replaced the first
-  // 500 ms), and the foundation's for the box count alone; warm medians on one core.
+  // The whole pipeline with its non-root filters on (the first target, 500 ms, was set before they
+  // existed), and the box count alone; warm medians on one core.
   constexpr double kPipelineTargetMs = 250, kBoxCountTargetMs = 50;
   report["targets_ms"] = {{"pipeline", kPipelineTargetMs}, {"box_count", kBoxCountTargetMs}};
   report["note"] = "pipeline_cpu is CPU time summed over threads; wall times include waiting for cores";
