@@ -70,16 +70,23 @@ struct SimConfig {
 
 std::string num(double v) { return toml_float(v); }
 
-std::vector<SimConfig> sim_configs(bool quick, const Scale& sc) {
+// `shipped` is the base scene: its bed step (consolidation) and growth step (the root's limit).
+std::vector<SimConfig> sim_configs(bool quick, const Scale& sc, const SceneDef& shipped) {
   std::vector<SimConfig> c;
-  // Reference: half the shipped step, nothing asleep — the most faithful configuration tried.
-  // The shipped scene grows at half its bed's step (numerics.growth_dt_s); the dt knob keeps that ratio.
-  c.push_back({"reference", "reference", "dt 1.25e-5 s (growth 6.25e-6 s), sleeping off",
-               {{"numerics.dt_s", "1.25e-5"}, {"numerics.growth_dt_s", "6.25e-6"}, {"sleeping.enabled", "false"}}, false, true});
+  const double bed_dt = shipped.numerics.dt_s, growth_dt = shipped.numerics.growth_step_s();
+  // Reference: both steps halved, nothing asleep — the most faithful configuration tried.
+  c.push_back({"reference", "reference", "dt " + num(bed_dt / 2) + " s (growth " + num(growth_dt / 2) + " s), sleeping off",
+               {{"numerics.dt_s", num(bed_dt / 2)}, {"numerics.growth_dt_s", num(growth_dt / 2)}, {"sleeping.enabled", "false"}},
+               false, true});
   c.push_back({"default", "default", "shipped defaults", {}, true});
-  for (double dt : quick ? std::vector<double>{1.75e-5, 3.0e-5} : std::vector<double>{1.75e-5, 2.0e-5, 3.0e-5})
-    c.push_back({"dt_" + num(dt), "dt", num(dt) + " s (growth " + num(dt / 2) + " s)",
-                 {{"numerics.dt_s", num(dt)}, {"numerics.growth_dt_s", num(dt / 2)}}});
+  // The dt knob scales the bed's step (1.25 × the shipped 2.0e-5 s is LAMMPS's 2.5e-5 s, past the
+  // caged-disk onset: experiments/stability). The growth step scales with it when finer and stays
+  // at the root's limit when coarser (a coarser one is past the chain's critical step).
+  for (double f : quick ? std::vector<double>{0.75, 1.25} : std::vector<double>{0.75, 1.25, 1.5}) {
+    const double dt = f * bed_dt, growth = std::min(growth_dt, f * growth_dt);
+    c.push_back({"dt_" + num(dt), "dt", num(dt) + " s (growth " + num(growth) + " s)",
+                 {{"numerics.dt_s", num(dt)}, {"numerics.growth_dt_s", num(growth)}}});
+  }
   c.push_back({"damping_lighter_mass", "damping", "lighter_mass", {{"contacts.damping", "\"lighter_mass\""}}});
   if (!quick)
     c.push_back({"damping_table", "damping", "table (dt 8e-6 s)",
@@ -445,7 +452,7 @@ void run_speed_accuracy_study(const StudyOptions& o) {
   const Scale sc = scale_of(o.quick);
   const fs::path scene = base_scene_path();
   if (!fs::exists(scene)) throw InputError(scene.string() + ": base scene not found (set ROOTDEM_SCENE_DIR)");
-  auto configs = sim_configs(o.quick, sc);
+  auto configs = sim_configs(o.quick, sc, load_scene(scene));
   std::vector<std::vector<RunResult>> results;
   std::size_t reused = 0;  // runs finished by an earlier invocation (the wall time then excludes them)
   for (auto& c : configs) {
