@@ -21,7 +21,7 @@ mkdir -p "$work"
 echo "load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
 for s in $(seq 1 "$seeds"); do for dt in $steps; do echo "$s $dt"; done; done |
   xargs -P "$jobs" -n 2 sh -c '[ -s "$1/bed_s$5_dt$6.json" ] || "$2" bench --set scene.seed=$5 --set numerics.dt_s=$6 \
-    --set box.width_mm=$3 --set soil.count=$4 --set root.n0_x_mm=$(echo "$3 / 2" | bc -l) --threads 1 --steps 1 \
+    --set box.width_mm=$3 --set soil.count=$4 --set root.n0_x_mm=$(awk "BEGIN { print $3 / 2 }") --threads 1 --steps 1 \
     --bed-cache "$1/beds" -q --out "$1/bed_s$5_dt$6.json" > "$1/log_s$5_dt$6.txt" 2>&1' _ "$work" "$rootdem" "$width" "$count" || true
 for log in "$work"/log_s*_dt*.txt; do
   if grep -q "error" "$log"; then echo "refused: $(basename "$log" .txt): $(tail -n 1 "$log")"; fi

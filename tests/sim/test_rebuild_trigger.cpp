@@ -2,10 +2,10 @@
 // the root's motion does not count, because root–soil contacts live in the root's own list, which
 // checks the root's own displacement (RootModel::add_forces). What must hold throughout growth:
 // whenever no rebuild is pending, every touching soil pair is in the list.
+#include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
 #include <set>
-#include <string>
 #include <utility>
 
 #include "sim/integrator.hpp"
@@ -93,12 +93,10 @@ TEST(RebuildTrigger, RootMotionAloneDoesNotCount) {
 
 TEST(RebuildTrigger, EveryTouchingSoilPairIsListedThroughoutGrowth) {
   test::BedFolder beds("rebuildtrigger");
-  // test::short_growth_scene() with an output every 0.25 ms of its 20 ms growth: 81 audits.
-  std::string times = "output.times_s=[";
-  for (int k = 0; k <= 80; ++k) times += (k ? ", " : "") + std::to_string(0.00025 * k);
-  times += "]";
-  const SceneDef scene = test::tiny_scene({"soil.count=600", "consolidation.duration_s=0.1", "root.n0_y_mm=22.0",
-                            "growth.duration_s=0.02", "box.generation_height_mm=70.0", times.c_str()});
+  // The short growth run with an output every 0.25 ms of its 20 ms: 81 audits.
+  SceneDef scene = test::short_growth_scene();
+  scene.output.times_s.clear();
+  for (int k = 0; k <= 80; ++k) scene.output.times_s.push_back(std::min(scene.growth.duration_s, 0.00025 * k));
   const auto sim = beds.prepared(scene);
   const Simulation* view = sim.get();
   ListAudit audit(view);
