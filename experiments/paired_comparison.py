@@ -5,7 +5,7 @@
               of the reference's between-seed standard deviation (two one-sided t-tests at 5 %);
   different:  the 95 % CI of the mean paired difference excludes zero.
 
-Imported by experiments/bench/consolidation_length.py and experiments/stability/consolidation_step.py.
+Imported by experiments/bench/consolidation_length.py and experiments/paired_sweep.py.
 """
 import csv
 import math

@@ -112,6 +112,8 @@ void RootModel::apply_soil_contacts(World& world) {
   const auto& table = world.species();
   const double dt = world.dt_s();
   const std::uint32_t cap = chain_.back();
+  // With multi-rate stepping the soil takes the mean of the root's n pushes in its one step.
+  const double w = world.soil_force_weight();
   double cap_fx = 0, cap_fy = 0;
   for (std::size_t c = 0; c < contacts_.root.size(); ++c) {
     const std::uint32_t a = contacts_.root[c], b = contacts_.soil[c];
@@ -124,9 +126,9 @@ void RootModel::apply_soil_contacts(World& world) {
     const double fy = -f.normal_N * g.ny + f.shear_N * g.nx;
     s.fx[a] += fx;
     s.fy[a] += fy;
-    s.fx[b] -= fx;
-    s.fy[b] -= fy;
-    s.torque[b] += p.radius_m[b] * f.shear_N;  // the moment acts on the soil element only
+    s.fx[b] -= w * fx;
+    s.fy[b] -= w * fy;
+    s.torque[b] += w * (p.radius_m[b] * f.shear_N);  // the moment acts on the soil element only
     if (a == cap) {
       cap_fx += fx;
       cap_fy += fy;

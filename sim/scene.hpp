@@ -74,6 +74,11 @@ struct NumericsDef {
   // the bed, which the consolidation never exercises (the root is held fixed there).
   double growth_dt_s = 0;
   double growth_step_s() const { return growth_dt_s > 0 ? growth_dt_s : dt_s; }
+  // Multi-rate growth: the soil advances once every this many growth steps, by that many steps at
+  // once, under the root's push averaged over them (equal and opposite impulses, so momentum is
+  // exact); the root advances every step. 1: every element every step. The soil's step,
+  // growth_soil_step_multiple · growth_step_s(), may not exceed dt_s, the step the bed settled at.
+  std::uint32_t growth_soil_step_multiple = 1;
   Integrator integrator = Integrator::Leapfrog;
   double gravity_m_s2 = 9.81;
   double skin_m = 0.2e-3;              // smallest Verlet-list skin (LAMMPS uses 0.2 mm on this bed)

@@ -281,6 +281,10 @@ SceneDef read_scene(const toml::table& root, const std::string& source) {
     n.growth_dt_s = s.number("growth_dt_s", n.growth_dt_s, 0, n.dt_s, false, "s (0: dt_s)");
     const std::string integ = s.text("integrator", "leapfrog", {"leapfrog", "verlet_predicted"});
     n.integrator = integ == "leapfrog" ? Integrator::Leapfrog : Integrator::VerletPredicted;
+    // The soil's growth step is a whole number of growth steps, no larger than the bed's own step.
+    const double most = std::floor(n.dt_s / n.growth_step_s() * (1 + 1e-9));
+    n.growth_soil_step_multiple = static_cast<std::uint32_t>(
+        s.integer("growth_soil_step_multiple", n.growth_soil_step_multiple, 1, static_cast<std::uint64_t>(std::max(1.0, most))));
     n.gravity_m_s2 = s.number("gravity_m_s2", n.gravity_m_s2, 0, 1000, false, "m/s²");
     n.skin_m = s.number("skin_mm", n.skin_m / m_per_mm, 0.001, 100, false, "mm") * m_per_mm;
     n.max_skin_m = s.number("max_skin_mm", n.max_skin_m / m_per_mm, n.skin_m / m_per_mm, 100, false, "mm") * m_per_mm;
@@ -379,6 +383,11 @@ SceneDef read_scene(const toml::table& root, const std::string& source) {
   const auto& r = sc.root;
   if (r.enabled && r.n0_y_m - r.zone_diameters_m[2] < 0)
     throw InputError(source + ": [root] n0_y_mm puts the root below the floor");
+  const auto& n = sc.numerics;
+  if (n.growth_soil_step_multiple > 1 && n.integrator != Integrator::Leapfrog)
+    throw InputError(source + ": [numerics] growth_soil_step_multiple > 1 needs integrator = \"leapfrog\"");
+  if (n.growth_soil_step_multiple > 1 && sc.sleep.enabled)
+    throw InputError(source + ": [numerics] growth_soil_step_multiple > 1 needs [sleeping] enabled = false");
   return sc;
 }
 

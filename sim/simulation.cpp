@@ -167,6 +167,7 @@ void Simulation::grow(SimulationObserver& observer) {
   if (phase_ == Phase::Done) return;
   // Growth may run at a finer step than the consolidation (numerics.growth_dt_s).
   world_->set_dt(scene_.numerics.growth_step_s());
+  world_->set_soil_step_multiple(scene_.numerics.growth_soil_step_multiple);
   // A control variant of the validation report: the settled bed loses its weight (set again on a
   // resume, before any energy is taken, since gravity is not part of a checkpoint).
   if (!scene_.controls.gravity_after_consolidation) world_->set_gravity(0.0, 0.0);
@@ -210,7 +211,7 @@ void Simulation::grow(SimulationObserver& observer) {
   };
   for (std::uint64_t g = world_->steps() - growth_start_step_; g < total; g = world_->steps() - growth_start_step_) {
     handle_outputs(g);
-    if (double(g) * dt >= next_checkpoint_s_) {
+    if (double(g) * dt >= next_checkpoint_s_ && world_->at_soil_step_boundary()) {
       growth_wall_s_ = wall_before + wall_seconds_since(t0);
       observer.on_checkpoint();
       next_checkpoint_s_ += scene_.output.checkpoint_every_s;

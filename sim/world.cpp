@@ -134,7 +134,8 @@ double World::adapted_skin() const {
   double v2 = 0;
   for (std::size_t i = 0; i < particles_.size(); ++i)
     if (awake_[i] && i < soil_count_) v2 = std::max(v2, s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]);
-  const double wanted = 2.0 * std::sqrt(v2) * dt_s_ * double(num.rebuild_target_steps);
+  // The soil moves once per soil step (soil_multiple_ root steps with multi-rate growth).
+  const double wanted = 2.0 * std::sqrt(v2) * (dt_s_ * double(soil_multiple_)) * double(num.rebuild_target_steps);
   return std::clamp(wanted, num.skin_m, num.max_skin_m);
 }
 
@@ -212,7 +213,66 @@ void World::compute_forces() {
   }
 }
 
+void World::set_soil_step_multiple(std::uint32_t n) {
+  if (n < 1) throw std::invalid_argument("soil step multiple must be at least 1");
+  if (n > 1 && scene_.numerics.integrator != Integrator::Leapfrog)
+    throw std::invalid_argument("multi-rate stepping needs the leapfrog integrator");
+  if (!at_soil_step_boundary()) throw std::logic_error("soil step multiple changed in the middle of a soil step");
+  soil_multiple_ = n;
+  soil_weight_ = 1.0 / double(n);
+}
+
+void World::step_multirate() {
+  // Needs every element awake: the sleeping bookkeeping works on whole steps of every element.
+  if (!all_awake_) throw std::logic_error("multi-rate stepping with sleeping elements");
+  auto& s = particles_.state;
+  const auto& p = particles_.props;
+  const double soil_dt = dt_s_ * double(soil_multiple_);
+  const DisplacementRef ref{&x_at_build_, &y_at_build_, soil_count_};
+  if (substep_ == 0) {
+    // The soil's forces for its next step, at its present positions: soil pairs and walls, with the
+    // soil's step for the shear springs. The hook adds the root's push, weighted 1/n, every step.
+    maybe_rebuild();
+    const double root_dt = dt_s_;
+    dt_s_ = soil_dt;
+    {
+      ScopedPhase timed(timers_, StepPhase::PairKernel);
+      compute_pair_forces();
+    }
+    {
+      ScopedPhase timed(timers_, StepPhase::ElementSums);
+      sum_element_forces(0, soil_count_, soil_dt);
+    }
+    dt_s_ = root_dt;
+  }
+  // The root's own step: gravity and walls, then the hook's bonds, bending and soil contacts.
+  const auto n = static_cast<std::uint32_t>(particles_.size());
+  root_ids_.resize(n - soil_count_);
+  std::iota(root_ids_.begin(), root_ids_.end(), soil_count_);
+  sum_element_forces(soil_count_, n, dt_s_);
+  if (hook_) {
+    ScopedPhase timed(timers_, StepPhase::HookForces);
+    hook_->add_forces(*this);
+  }
+  {
+    ScopedPhase timed(timers_, StepPhase::Integration);
+    leapfrog_step(s, p, dt_s_, ref, ElementSet{root_ids_.size(), root_ids_.data(), 1});
+    if (++substep_ == soil_multiple_) {
+      // The soil's step, under its own forces and the mean of the root's push over the n steps.
+      max_disp2_ = std::max(max_disp2_, leapfrog_step(s, p, soil_dt, ref, ElementSet{soil_count_, nullptr, threads_}));
+      substep_ = 0;
+    }
+  }
+  time_s_ += dt_s_;
+  ++steps_;
+  if (hook_) hook_->after_step(*this);
+}
+
 void World::step() {
+  if (soil_multiple_ > 1) {
+    step_multirate();
+    return;
+  }
   auto& s = particles_.state;
   auto& p = particles_.props;
   auto active_set = [&] { return ElementSet{active_.size(), all_awake_ ? nullptr : active_.data(), threads_}; };

@@ -72,6 +72,16 @@ class World {
   PairList& pairs() { return pairs_; }
   const WallHistory& wall_history() const { return walls_; }
 
+  // Multi-rate stepping (numerics.growth_soil_step_multiple): with n > 1 the soil advances once
+  // every n steps, by n·dt, and the root (the hook's elements) every step. Forces the hook puts on
+  // soil elements are weighted by soil_force_weight() = 1/n, so that over the n steps the soil
+  // receives exactly the impulse the root does. Needs leapfrog and every element awake.
+  void set_soil_step_multiple(std::uint32_t n);
+  std::uint32_t soil_step_multiple() const { return soil_multiple_; }
+  double soil_force_weight() const { return soil_weight_; }
+  // No soil step is half done (checkpoints are taken only here).
+  bool at_soil_step_boundary() const { return substep_ == 0; }
+
   double dt_s() const { return dt_s_; }
   // The Verlet skin of the current soil list (adapted at each rebuild to the fastest element).
   double skin_m() const { return skin_m_; }
@@ -127,7 +137,10 @@ class World {
   void spatial_sort();
   void compute_pair_forces();
   void sum_element_forces();
+  void sum_element_forces(std::uint32_t first, std::uint32_t last, double dt);
+  void element_force(std::uint32_t i, double dt);
   void compute_forces();
+  void step_multirate();
   void remember_positions();
   void refresh_active_pairs();
 
@@ -162,6 +175,10 @@ class World {
   double skin_m_ = 0;
   bool rebuild_requested_ = true;
   bool forces_valid_ = false;
+  std::uint32_t soil_multiple_ = 1;  // growth_soil_step_multiple while growing, else 1
+  std::uint32_t substep_ = 0;        // root steps taken since the soil's last step
+  double soil_weight_ = 1.0;         // 1 / soil_multiple_
+  std::vector<std::uint32_t> root_ids_;  // elements [soil_count, size) for the root's own steps
   mutable StepTimers timers_;
 };
 

@@ -85,80 +85,88 @@ void World::compute_pair_forces() {
   }
 }
 
-void World::sum_element_forces() {
+// Gravity, the element's soil pairs (as lower and as upper partner) and its wall contacts: the
+// force and torque on element i at the end of the pair pass; `dt` advances the walls' shear springs.
+[[gnu::always_inline]] inline void World::element_force(std::uint32_t i, double dt) {
   auto& s = particles_.state;
   const auto& p = particles_.props;
   const PairList& L = pairs_;
-  const double gx = gravity_x_, gy = gravity_y_, dt = dt_s_;
-  const std::uint32_t nsoil = soil_count_;
+  const int walls = box_.lid ? 4 : 3;
+  const double ri = p.radius_m[i];
+  double fx = p.mass_kg[i] * gravity_x_, fy = p.mass_kg[i] * gravity_y_, tq = 0;
+  if (i < soil_count_) {
+    const std::uint32_t* own = L.own_rows.data() + std::size_t(i) * PairList::kOwnSlots;
+    for (std::uint32_t q = 0; q < PairList::kOwnSlots; ++q) {
+      const std::uint32_t k = own[q];
+      fx += L.fx[k];
+      fy += L.fy[k];
+      tq += L.fs[k];
+    }
+    for (std::uint32_t k = L.offset[i] + PairList::kOwnSlots; k < L.offset[i + 1]; ++k) {
+      fx += L.fx[k];
+      fy += L.fy[k];
+      tq += L.fs[k];
+    }
+    const std::uint32_t* row = L.rev_rows.data() + std::size_t(i) * PairList::kRevSlots;
+    for (std::uint32_t q = 0; q < PairList::kRevSlots; ++q) {
+      const std::uint32_t k = row[q];
+      fx -= L.fx[k];
+      fy -= L.fy[k];
+      tq += L.fs[k];
+    }
+    // Elements with more upper partners than the row holds (rare: a large disk among small ones).
+    for (std::uint32_t q = L.rev_offset[i] + PairList::kRevSlots; q < L.rev_offset[i + 1]; ++q) {
+      const std::uint32_t k = L.rev_pair[q];
+      fx -= L.fx[k];
+      fy -= L.fy[k];
+      tq += L.fs[k];
+    }
+    tq *= ri;
+  }
+  // Cheap test first: only elements touching a wall, or that touched one last step, go further.
+  const double xi = s.x[i], yi = s.y[i];
+  const bool near_wall = xi < ri || xi > box_.width_m - ri || yi < ri || (walls == 4 && yi > box_.height_m - ri);
+  if (near_wall || walls_.touching[i]) {
+    std::uint8_t touching = 0;
+    for (int wall = 0; wall < walls; ++wall) {
+      const WallPlane plane = wall_plane(box_, wall, xi, yi);
+      double& hist = walls_.shear_N[static_cast<std::size_t>(wall)][i];
+      const double overlap = ri - plane.distance_m;
+      if (overlap <= 0) {
+        hist = 0;  // no-tension joint: a released wall contact keeps no shear spring
+        continue;
+      }
+      touching |= static_cast<std::uint8_t>(1u << wall);
+      // The wall plays the partner j: immovable, along n = −(inward normal).
+      const double nx = -plane.nx, ny = -plane.ny;
+      const double dvx = -s.vx[i], dvy = -s.vy[i];
+      const double vn = dvx * nx + dvy * ny;
+      const double vt = -dvx * ny + dvy * nx - s.w[i] * ri;
+      const ContactForce f = voigt_contact(species_.with_wall(p.species[i]), overlap, vn, vt, dt, hist);
+      fx += -f.normal_N * nx - f.shear_N * ny;
+      fy += -f.normal_N * ny + f.shear_N * nx;
+      tq += ri * f.shear_N;
+    }
+    walls_.touching[i] = touching;
+  }
+  s.fx[i] = fx;
+  s.fy[i] = fy;
+  s.torque[i] = tq;
+}
+
+void World::sum_element_forces() {
   const bool all = all_awake_;
   const std::size_t count = all ? particles_.size() : active_.size();
   const std::uint32_t* act = active_.data();
-  const int walls = box_.lid ? 4 : 3;
+  const double dt = dt_s_;
 #pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::size_t a = 0; a < count; ++a) {
-    const std::uint32_t i = all ? static_cast<std::uint32_t>(a) : act[a];
-    const double ri = p.radius_m[i];
-    double fx = p.mass_kg[i] * gx, fy = p.mass_kg[i] * gy, tq = 0;
-    if (i < nsoil) {
-      const std::uint32_t* own = L.own_rows.data() + std::size_t(i) * PairList::kOwnSlots;
-      for (std::uint32_t q = 0; q < PairList::kOwnSlots; ++q) {
-        const std::uint32_t k = own[q];
-        fx += L.fx[k];
-        fy += L.fy[k];
-        tq += L.fs[k];
-      }
-      for (std::uint32_t k = L.offset[i] + PairList::kOwnSlots; k < L.offset[i + 1]; ++k) {
-        fx += L.fx[k];
-        fy += L.fy[k];
-        tq += L.fs[k];
-      }
-      const std::uint32_t* row = L.rev_rows.data() + std::size_t(i) * PairList::kRevSlots;
-      for (std::uint32_t q = 0; q < PairList::kRevSlots; ++q) {
-        const std::uint32_t k = row[q];
-        fx -= L.fx[k];
-        fy -= L.fy[k];
-        tq += L.fs[k];
-      }
-      // Elements with more upper partners than the row holds (rare: a large disk among small ones).
-      for (std::uint32_t q = L.rev_offset[i] + PairList::kRevSlots; q < L.rev_offset[i + 1]; ++q) {
-        const std::uint32_t k = L.rev_pair[q];
-        fx -= L.fx[k];
-        fy -= L.fy[k];
-        tq += L.fs[k];
-      }
-      tq *= ri;
-    }
-    // Cheap test first: only elements touching a wall, or that touched one last step, go further.
-    const double xi = s.x[i], yi = s.y[i];
-    const bool near_wall = xi < ri || xi > box_.width_m - ri || yi < ri || (walls == 4 && yi > box_.height_m - ri);
-    if (near_wall || walls_.touching[i]) {
-      std::uint8_t touching = 0;
-      for (int wall = 0; wall < walls; ++wall) {
-        const WallPlane plane = wall_plane(box_, wall, xi, yi);
-        double& hist = walls_.shear_N[static_cast<std::size_t>(wall)][i];
-        const double overlap = ri - plane.distance_m;
-        if (overlap <= 0) {
-          hist = 0;  // no-tension joint: a released wall contact keeps no shear spring
-          continue;
-        }
-        touching |= static_cast<std::uint8_t>(1u << wall);
-        // The wall plays the partner j: immovable, along n = −(inward normal).
-        const double nx = -plane.nx, ny = -plane.ny;
-        const double dvx = -s.vx[i], dvy = -s.vy[i];
-        const double vn = dvx * nx + dvy * ny;
-        const double vt = -dvx * ny + dvy * nx - s.w[i] * ri;
-        const ContactForce f = voigt_contact(species_.with_wall(p.species[i]), overlap, vn, vt, dt, hist);
-        fx += -f.normal_N * nx - f.shear_N * ny;
-        fy += -f.normal_N * ny + f.shear_N * nx;
-        tq += ri * f.shear_N;
-      }
-      walls_.touching[i] = touching;
-    }
-    s.fx[i] = fx;
-    s.fy[i] = fy;
-    s.torque[i] = tq;
-  }
+  for (std::size_t a = 0; a < count; ++a) element_force(all ? static_cast<std::uint32_t>(a) : act[a], dt);
+}
+
+void World::sum_element_forces(std::uint32_t first, std::uint32_t last, double dt) {
+  const int threads = last - first >= scene_.numerics.parallel_min_elements ? threads_ : 1;
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::uint32_t i = first; i < last; ++i) element_force(i, dt);
 }
 
 World::Energy World::energy() const {

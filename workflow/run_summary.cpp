@@ -122,6 +122,7 @@ void write_summary(const std::filesystem::path& run_dir, const Simulation& sim, 
   j["soil_particles"] = sim.world().soil_count();
   j["dt_s"] = scene.numerics.dt_s;
   j["growth_dt_s"] = scene.numerics.growth_step_s();
+  j["growth_soil_step_multiple"] = scene.numerics.growth_soil_step_multiple;
   j["critical_dt_s"] = stability.critical_dt_s;
   j["bed_critical_dt_s"] = stability.bed_critical_dt_s;
   j["threads"] = omp_get_max_threads();
