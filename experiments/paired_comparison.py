@@ -21,6 +21,16 @@ def _t(table, df):
     return table[min(df, len(table)) - 1]
 
 
+def mean_ci(values):
+    """Mean of a sample with its two-sided 95 % t-interval: (mean, low, high); NaN bounds below 2 values."""
+    n = len(values)
+    m = statistics.fmean(values)
+    if n < 2:
+        return m, float("nan"), float("nan")
+    half = _t(_T95, n - 1) * statistics.stdev(values) / math.sqrt(n)
+    return m, m - half, m + half
+
+
 def compare(reference, candidate):
     """Paired comparison of two equally long lists (one value per seed, same order); None below 2 pairs."""
     n = len(reference)

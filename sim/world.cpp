@@ -201,7 +201,7 @@ void World::spatial_sort() {
 void World::compute_forces() {
   {
     ScopedPhase timed(timers_, StepPhase::PairKernel);
-    compute_pair_forces();
+    compute_pair_forces(dt_s_);
   }
   {
     ScopedPhase timed(timers_, StepPhase::ElementSums);
@@ -233,22 +233,21 @@ void World::step_multirate() {
     // The soil's forces for its next step, at its present positions: soil pairs and walls, with the
     // soil's step for the shear springs. The hook adds the root's push, weighted 1/n, every step.
     maybe_rebuild();
-    const double root_dt = dt_s_;
-    dt_s_ = soil_dt;
     {
       ScopedPhase timed(timers_, StepPhase::PairKernel);
-      compute_pair_forces();
+      compute_pair_forces(soil_dt);
     }
     {
       ScopedPhase timed(timers_, StepPhase::ElementSums);
       sum_element_forces(0, soil_count_, soil_dt);
     }
-    dt_s_ = root_dt;
   }
   // The root's own step: gravity and walls, then the hook's bonds, bending and soil contacts.
   const auto n = static_cast<std::uint32_t>(particles_.size());
-  root_ids_.resize(n - soil_count_);
-  std::iota(root_ids_.begin(), root_ids_.end(), soil_count_);
+  if (root_ids_.size() != n - soil_count_) {  // a new cap since the last step
+    root_ids_.resize(n - soil_count_);
+    std::iota(root_ids_.begin(), root_ids_.end(), soil_count_);
+  }
   sum_element_forces(soil_count_, n, dt_s_);
   if (hook_) {
     ScopedPhase timed(timers_, StepPhase::HookForces);

@@ -135,7 +135,7 @@ class World {
   void maybe_rebuild();
   double adapted_skin() const;
   void spatial_sort();
-  void compute_pair_forces();
+  void compute_pair_forces(double dt);
   void sum_element_forces();
   void sum_element_forces(std::uint32_t first, std::uint32_t last, double dt);
   void element_force(std::uint32_t i, double dt);

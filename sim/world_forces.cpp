@@ -57,14 +57,14 @@ inline PairKinematics pair_kinematics(const double* x, const double* y, const do
   }
 }
 
-void World::compute_pair_forces() {
+void World::compute_pair_forces(double dt) {
   const auto& s = particles_.state;
   const auto& p = particles_.props;
   PairList& L = pairs_;
   const ContactParams* table = &species_.between(0, 0);
   auto run = [&](std::size_t begin, std::size_t end) {
     pair_kernel(begin, end, s.x.data(), s.y.data(), s.vx.data(), s.vy.data(), s.w.data(), p.radius_m.data(),
-                L.lower.data(), L.partner.data(), L.kind.data(), table, dt_s_, L.shear_N.data(), L.fx.data(),
+                L.lower.data(), L.partner.data(), L.kind.data(), table, dt, L.shear_N.data(), L.fx.data(),
                 L.fy.data(), L.fs.data());
   };
   if (all_awake_) {

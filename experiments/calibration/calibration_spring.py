@@ -15,30 +15,18 @@ import glob
 import json
 import math
 import os
-import statistics
 import sys
 import tomllib
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from paired_comparison import compare  # noqa: E402
+from paired_comparison import compare, mean_ci  # noqa: E402
 
-# Student t, two-sided 95 %, by degrees of freedom.
-_T95 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145, 2.131]
 # A tip this close to a side wall (mm, beyond its own radius) has reached it.
 WALL_MM = 1.5
 # A tip that moved less than this over the last STALL_WINDOW_S of growth has stopped (a growing tip
 # moves about 30 mm in that time; a stalled root still creeps as new elements compress its chain).
 STALL_MM = 2.0
 STALL_WINDOW_S = 0.05
-
-
-def mean_ci(values):
-    n = len(values)
-    m = statistics.fmean(values)
-    if n < 2:
-        return m, float("nan"), float("nan")
-    h = _T95[min(n - 1, len(_T95)) - 1] * statistics.stdev(values) / math.sqrt(n)
-    return m, m - h, m + h
 
 
 def stopped(timeseries_path):

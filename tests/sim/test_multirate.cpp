@@ -101,7 +101,7 @@ SceneDef growth_scene(std::uint32_t multiple, bool root_soil_contacts = true) {
 }
 
 struct Grown {
-  double tip_x_mm, tip_depth_mm, length_mm;
+  double tip_x_mm, tip_depth_mm;
   std::size_t elements;
 };
 
@@ -110,7 +110,7 @@ Grown grow(test::BedFolder& beds, const SceneDef& scene) {
   SimulationObserver quiet;
   sim->grow(quiet);
   const auto& row = sim->timeseries().back();
-  return {row.tip_x_mm, row.tip_depth_mm, row.root_length_mm, sim->root().chain().size()};
+  return {row.tip_x_mm, row.tip_depth_mm, sim->root().chain().size()};
 }
 
 double tip_distance_mm(const Grown& a, const Grown& b) {
