@@ -5,6 +5,7 @@ add_library(rootdem_sim STATIC
   cell_grid.cpp
   chain_load.cpp
   integrator.cpp
+  pair_kernel.cpp
   pair_list.cpp
   particles.cpp
   penetrometer_io.cpp

@@ -50,9 +50,7 @@ void finish_pair_list(PairList& list, std::size_t n, const ParticleProps& props)
     const std::uint32_t count = std::min(list.rev_offset[j + 1] - first, PairList::kRevSlots);
     for (std::uint32_t q = 0; q < count; ++q) list.rev_rows[j * PairList::kRevSlots + q] = list.rev_pair[first + q];
   }
-  list.fx.assign(list.partner.size() + 1, 0.0);
-  list.fy.assign(list.partner.size() + 1, 0.0);
-  list.fs.assign(list.partner.size() + 1, 0.0);
+  list.force.assign(PairList::kForceStride * (list.partner.size() + 1), 0.0);
 }
 
 void build_pair_list(const ParticleState& s, const ParticleProps& p, const CellGrid& grid,

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/aligned_allocator.hpp"
 #include "sim/cell_grid.hpp"
 #include "sim/particles.hpp"
 
@@ -28,9 +29,12 @@ struct PairList {
   // The same for the pairs an element owns (it is their lower index).
   static constexpr std::uint32_t kOwnSlots = 5;
   std::vector<std::uint32_t> own_rows;
-  // Per-step output of the force pass: force on the lower element i (j gets the opposite) and the
-  // shear force, whose moment r·F_s acts with the same sign on both.
-  std::vector<double> fx, fy, fs;
+  // Per-step output of the force pass, one record of kForceStride doubles per pair: the force on
+  // the lower element i (fx, fy; j gets the opposite), the shear force fs, whose moment r·F_s acts
+  // with the same sign on both, and a zero. A record is one aligned 32-byte load for the sums
+  // (pair_kernel.hpp); one extra record at the end stays zero for the padded rows.
+  static constexpr std::size_t kForceStride = 4;
+  CacheAlignedDoubles force;
 
   std::size_t pairs() const { return partner.size(); }
   std::size_t elements() const { return offset.empty() ? 0 : offset.size() - 1; }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/cell_grid.hpp"
+#include "sim/pair_kernel.hpp"
 #include "sim/pair_list.hpp"
 #include "sim/particles.hpp"
 #include "sim/scene.hpp"
@@ -151,6 +152,7 @@ class World {
   WallBox box_;
   CellGrid grid_;
   PairList pairs_;
+  PairKinematicRows pair_rows_;  // the pair kernel's packed kinematics (scratch, rebuilt each pass)
   WallHistory walls_;
   StepHook* hook_ = nullptr;
 

@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include "sim/contact_law.hpp"
+#include "sim/pair_kernel.hpp"
 #include "sim/world.hpp"
 
 namespace rootdem {
@@ -31,57 +32,37 @@ inline PairKinematics pair_kinematics(const double* x, const double* y, const do
 
 }  // namespace
 
-// The contact kernel over pairs [begin, end), a plain loop on restrict parameters (GCC honours
-// restrict on parameters) so it vectorises with gathers for the partners' data.
-// Not inlined: inlining would drop the restrict guarantees the vectoriser relies on.
-[[gnu::noinline]] static void pair_kernel(std::size_t begin, std::size_t end, const double* __restrict x, const double* __restrict y,
-                        const double* __restrict vx, const double* __restrict vy, const double* __restrict w,
-                        const double* __restrict r, const std::uint32_t* __restrict lower,
-                        const std::uint32_t* __restrict partner, const std::uint32_t* __restrict kind,
-                        const ContactParams* __restrict table, double dt, double* __restrict shear,
-                        double* __restrict pfx, double* __restrict pfy, double* __restrict pfs) {
-  for (std::size_t k = begin; k < end; ++k) {
-    const std::uint32_t i = lower[k], j = partner[k];
-    const double dx = x[j] - x[i], dy = y[j] - y[i];
-    const double d = std::sqrt(dx * dx + dy * dy);
-    // Coincident centres (never produced by the model) get a zero normal rather than a NaN.
-    const double inv = 1.0 / std::max(d, 1e-300);
-    const double nx = dx * inv, ny = dy * inv;
-    const double dvx = vx[j] - vx[i], dvy = vy[j] - vy[i];
-    const double vn = dvx * nx + dvy * ny;
-    const double vt = -dvx * ny + dvy * nx - (w[i] * r[i] + w[j] * r[j]);
-    const ContactForce f = voigt_contact(table[kind[k]], r[i] + r[j] - d, vn, vt, dt, shear[k]);
-    pfx[k] = -f.normal_N * nx - f.shear_N * ny;
-    pfy[k] = -f.normal_N * ny + f.shear_N * nx;
-    pfs[k] = f.shear_N;
-  }
-}
-
 void World::compute_pair_forces(double dt) {
   const auto& s = particles_.state;
   const auto& p = particles_.props;
   PairList& L = pairs_;
   const ContactParams* table = &species_.between(0, 0);
-  auto run = [&](std::size_t begin, std::size_t end) {
-    pair_kernel(begin, end, s.x.data(), s.y.data(), s.vx.data(), s.vy.data(), s.w.data(), p.radius_m.data(),
-                L.lower.data(), L.partner.data(), L.kind.data(), table, dt, L.shear_N.data(), L.fx.data(),
-                L.fy.data(), L.fs.data());
-  };
+  const std::size_t soil = soil_count_;
+  pair_rows_.resize(soil);
   if (all_awake_) {
     const std::size_t n = L.pairs();
 #pragma omp parallel num_threads(threads_)
     {
       const auto t = static_cast<std::size_t>(omp_get_thread_num());
       const auto nt = static_cast<std::size_t>(omp_get_num_threads());
-      run(n * t / nt, n * (t + 1) / nt);
+      pack_pair_rows(soil * t / nt, soil * (t + 1) / nt, s, p, pair_rows_);
+#pragma omp barrier
+      pair_kernel(n * t / nt, n * (t + 1) / nt, pair_rows_, L, table, dt);
     }
   } else {
     // Some elements sleep: only the runs of pairs with an awake side (each pair is independent, so
-    // the dynamic schedule cannot change a result).
+    // the dynamic schedule cannot change a result). Sleeping rows are packed too: they are partners.
     const std::size_t n = active_pair_runs_.size();
     const PairRun* act = active_pair_runs_.data();
-#pragma omp parallel for schedule(dynamic, 8) num_threads(threads_)
-    for (std::size_t a = 0; a < n; ++a) run(act[a].begin, act[a].end);
+#pragma omp parallel num_threads(threads_)
+    {
+      const auto t = static_cast<std::size_t>(omp_get_thread_num());
+      const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+      pack_pair_rows(soil * t / nt, soil * (t + 1) / nt, s, p, pair_rows_);
+#pragma omp barrier
+#pragma omp for schedule(dynamic, 8)
+      for (std::size_t a = 0; a < n; ++a) pair_kernel(act[a].begin, act[a].end, pair_rows_, L, table, dt);
+    }
   }
 }
 
@@ -94,35 +75,7 @@ void World::compute_pair_forces(double dt) {
   const int walls = box_.lid ? 4 : 3;
   const double ri = p.radius_m[i];
   double fx = p.mass_kg[i] * gravity_x_, fy = p.mass_kg[i] * gravity_y_, tq = 0;
-  if (i < soil_count_) {
-    const std::uint32_t* own = L.own_rows.data() + std::size_t(i) * PairList::kOwnSlots;
-    for (std::uint32_t q = 0; q < PairList::kOwnSlots; ++q) {
-      const std::uint32_t k = own[q];
-      fx += L.fx[k];
-      fy += L.fy[k];
-      tq += L.fs[k];
-    }
-    for (std::uint32_t k = L.offset[i] + PairList::kOwnSlots; k < L.offset[i + 1]; ++k) {
-      fx += L.fx[k];
-      fy += L.fy[k];
-      tq += L.fs[k];
-    }
-    const std::uint32_t* row = L.rev_rows.data() + std::size_t(i) * PairList::kRevSlots;
-    for (std::uint32_t q = 0; q < PairList::kRevSlots; ++q) {
-      const std::uint32_t k = row[q];
-      fx -= L.fx[k];
-      fy -= L.fy[k];
-      tq += L.fs[k];
-    }
-    // Elements with more upper partners than the row holds (rare: a large disk among small ones).
-    for (std::uint32_t q = L.rev_offset[i] + PairList::kRevSlots; q < L.rev_offset[i + 1]; ++q) {
-      const std::uint32_t k = L.rev_pair[q];
-      fx -= L.fx[k];
-      fy -= L.fy[k];
-      tq += L.fs[k];
-    }
-    tq *= ri;
-  }
+  if (i < soil_count_) tq = add_pair_forces(L, i, fx, fy) * ri;
   // Cheap test first: only elements touching a wall, or that touched one last step, go further.
   const double xi = s.x[i], yi = s.y[i];
   const bool near_wall = xi < ri || xi > box_.width_m - ri || yi < ri || (walls == 4 && yi > box_.height_m - ri);

@@ -4,9 +4,9 @@
 Inputs: the likwid-bench table written by roofline.sh (peak flops, stream-triad bandwidth per
 working-set size and core count) and `rootdem bench` JSON files (per-phase wall time, pair counts).
 
-Bytes and flops are counted from the kernels' source (sim/world_forces.cpp, sim/integrator.cpp) as
-the compulsory traffic of one pass: every array element a phase touches, once, 8 bytes a double and
-4 an index; gathered element data counted once per element (perfect reuse of an element's record
+Bytes and flops are counted from the kernels' source (sim/pair_kernel.*, sim/world_forces.cpp,
+sim/integrator.cpp) as the compulsory traffic of one pass: every array element a phase touches,
+once, 8 bytes a double and 4 an index; gathered element data counted once per element (perfect reuse of an element's record
 by its pairs, the best case the cell-ordered layout aims at). Flops: add, sub, mul, div and sqrt
 count one each; compares, min/max and selects count none. The count per pair or element is the
 model's, the number of pairs and elements is the bench's, so a change of kernel needs a change of
@@ -20,16 +20,18 @@ import sys
 # Per unit of work: (bytes, flops). Units: "pair" (a listed pair), "element" (a soil element).
 # The layout (SoA doubles, per-pair force records) decides the bytes; the arithmetic the flops.
 KERNELS = {
-    # pair_kernel: streams lower, partner, kind (3 x 4 B), shear history read+write (16 B), the pair's
-    # force record written (fx, fy, fs); per element x, y, vx, vy, w, r gathered (48 B).
-    # Flops: geometry 2 sub + 2 mul + 1 add + sqrt + div + 2 mul; relative velocity 2 sub + vn 2 mul
-    # 1 add + vt 4 mul 3 add; overlap 2; Voigt law 1 + 3 + 1 + 1 + 2 + 1; force 4 mul 2 add.
-    "pair_kernel": {"per_pair": (12 + 16 + 24, 38), "per_element": (48, 0)},
-    # element_sums: each pair's force record read twice (by its lower and its upper element, 2 x 24 B);
-    # per element the two fixed-width index rows (2 x 6 x 4 B), offsets (2 x 8 B), mass, radius,
-    # x, y (32 B), wall flag (1 B) and fx, fy, torque written (24 B). Flops: 3 per pair per side,
-    # gravity 2 mul, torque 1 mul.
-    "element_sums": {"per_pair": (48, 6), "per_element": (48 + 16 + 32 + 1 + 24, 3)},
+    # pair_kernel (sim/pair_kernel.cpp): packs each soil element's x, y, vx, vy, w, r (48 B read)
+    # into its rows (48 B written), then per pair streams lower, partner, kind (3 x 4 B), shear
+    # history read+write (16 B) and writes the pair's 32-byte force record; the rows gathered once
+    # per element (48 B). Flops: packing 1 mul per element; per pair geometry 2 sub + 2 mul + 1 add
+    # + sqrt + div + 2 mul; relative velocity 2 sub + vn 2 mul 1 add + vt 2 mul 3 add; overlap 2;
+    # Voigt law 1 + 3 + 1 + 1 + 2 + 1; force 4 mul 2 add.
+    "pair_kernel": {"per_pair": (12 + 16 + 32, 36), "per_element": (48 + 48 + 48, 1)},
+    # element_sums: each pair's force record read twice (by its lower and its upper element, 2 x 32 B);
+    # per element the two fixed-width index rows (2 x 5 x 4 B), offsets (2 x 8 B), mass, radius,
+    # x, y (32 B), wall flag (1 B) and fx, fy, torque written (24 B). Flops: 3 per pair per side
+    # (the record's fourth lane is padding, not counted), gravity 2 mul, torque 1 mul.
+    "element_sums": {"per_pair": (64, 6), "per_element": (40 + 16 + 32 + 1 + 24, 3)},
     # integration (leapfrog): reads f, torque, inverse mass and inertia, v, w, x, y, x and y at the
     # last rebuild (12 x 8 B), writes v, w, x, y (5 x 8 B). Flops: 3 x (2 mul + 1 add) velocity,
     # 2 x (1 mul + 1 add) position, displacement 2 sub 2 mul 1 add.

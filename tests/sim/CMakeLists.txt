@@ -5,6 +5,7 @@ rootdem_gtest_suite(sim_tests SOURCE_DIR TIMEOUT 300 LIBS rootdem_test_worlds SO
   test_energy.cpp
   test_fuzz_findings.cpp
   test_golden_deposition.cpp
+  test_pair_kernel.cpp
   test_pair_list.cpp
   test_multirate.cpp
   test_rebuild_trigger.cpp
