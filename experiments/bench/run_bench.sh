@@ -4,12 +4,24 @@
 # the end-to-end figures of the speed targets.
 # Writes experiments/bench/<date>_<cores>cores.csv: one row per measure, with the 1-minute load
 # average when it started (a shared machine's figures are only comparable at low load).
-# Usage: experiments/bench/run_bench.sh [--report] [SHARED_BENCH_DIR]   (default ../shared/bench)
-#   --report   also time `rootdem report --cases uniform` from an empty bed cache and with it filled
+# The settled-bed measures alternate: LAMMPS then rootdem at 1, then at 2 cores, `--repeat` times,
+# so each ratio is taken from two runs a few seconds apart (a host whose speed drifts by tens of
+# per cent over minutes moves both); the last rows give each repetition's ratios.
+# Usage: experiments/bench/run_bench.sh [--report] [--repeat N] [SHARED_BENCH_DIR]   (default ../shared/bench)
+#   --report     also time `rootdem report --cases uniform` from an empty bed cache and with it filled
+#   --repeat N   settled-bed rounds (default 1)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 with_report=0
-if [[ ${1:-} == --report ]]; then with_report=1; shift; fi
+repeat=1
+while [[ ${1:-} == --* ]]; do
+  case $1 in
+    --report) with_report=1; shift ;;
+    --repeat) [[ ${2:-} =~ ^[1-9][0-9]?$ ]] || { echo "run_bench: --repeat takes 1 to 99" >&2; exit 2; }
+              repeat=$2; shift 2 ;;
+    *) echo "run_bench: unknown option $1 (allowed: --report, --repeat N)" >&2; exit 2 ;;
+  esac
+done
 bench_dir=$(realpath "${1:-../shared/bench}")
 rootdem=build/release/app/rootdem
 [[ -x $rootdem ]] || scripts/build.sh release
@@ -31,28 +43,37 @@ l=$(load)
     -var DT 2.5e-5 -var NOUT bed.data -log none > settle.log )
 row lammps 1 consolidation "" "$(cat "$work/settle.t")" "$l" "1.0 s consolidation"
 lammps_rate() { awk '/^Loop time of/ {printf "%.0f", 4000 * 28258 / $4}' "$1"; }
-l=$(load)
-( cd "$work" && lmp -in "$bench_dir/lammps_bed.in" -var BED bed.data -log none > bed1.log )
-row lammps 1 settled_bed "$(lammps_rate "$work/bed1.log")" "" "$l" "4000 steps"
-if command -v mpirun >/dev/null; then
-  l=$(load)
-  ( cd "$work" && sed 's/^read_data/processors 2 1 1\nread_data/' "$bench_dir/lammps_bed.in" > bed2.in &&
-    mpirun -np 2 --allow-run-as-root lmp -in bed2.in -var BED bed.data -log none > bed2.log )
-  row lammps 2 settled_bed "$(lammps_rate "$work/bed2.log")" "" "$l" "4000 steps (2 MPI ranks)"
-fi
+( cd "$work" && sed 's/^read_data/processors 2 1 1\nread_data/' "$bench_dir/lammps_bed.in" > bed2.in )
 
-# rootdem: a full consolidation from scratch on 2 threads (its bed is cached for what follows),
-# then the settled-bed measure on 1 and 2 threads, right after LAMMPS's.
+# rootdem: a full consolidation from scratch on 2 threads (its bed is cached for what follows).
 l=$(load)
 $rootdem bench --threads 2 --steps 1 --consolidation --bed-cache "$work/beds" -q --out "$work/consolidation.json" > /dev/null
 row rootdem 2 consolidation "$(json "$work/consolidation.json" consolidation_particle_steps_per_s)" \
   "$(json "$work/consolidation.json" consolidation_wall_s)" "$l" "1.0 s consolidation"
-for t in 1 2; do
-  l=$(load)
-  $rootdem bench --threads "$t" --steps 4000 --bed-cache "$work/beds" -q --out "$work/rootdem$t.json" > /dev/null
-  row rootdem "$t" settled_bed "$(json "$work/rootdem$t.json" particle_steps_per_s)" "$(json "$work/rootdem$t.json" wall_time_s)" \
-    "$l" "4000 steps; $(json "$work/rootdem$t.json" pairs.listed_per_element) listed pairs per element; peak RSS $(json "$work/rootdem$t.json" peak_rss_mb) MB"
+
+# The settled bed, 4,000 steps: LAMMPS then rootdem, at 1 core then 2, in rounds.
+ratios=()
+for rep in $(seq "$repeat"); do
+  for t in 1 2; do
+    l=$(load)
+    if (( t == 1 )); then
+      ( cd "$work" && lmp -in "$bench_dir/lammps_bed.in" -var BED bed.data -log none > bed$t.log )
+    elif command -v mpirun >/dev/null; then
+      ( cd "$work" && mpirun -np 2 --allow-run-as-root lmp -in bed2.in -var BED bed.data -log none > bed$t.log )
+    else
+      continue
+    fi
+    lr=$(lammps_rate "$work/bed$t.log")
+    row lammps "$t" settled_bed "$lr" "" "$l" "4000 steps$( (( t == 2 )) && echo ' (2 MPI ranks)'); round $rep"
+    l=$(load)
+    $rootdem bench --threads "$t" --steps 4000 --bed-cache "$work/beds" -q --out "$work/rootdem$t.json" > /dev/null
+    rr=$(json "$work/rootdem$t.json" particle_steps_per_s)
+    row rootdem "$t" settled_bed "$rr" "$(json "$work/rootdem$t.json" wall_time_s)" \
+      "$l" "4000 steps; $(json "$work/rootdem$t.json" pairs.listed_per_element) listed pairs per element; peak RSS $(json "$work/rootdem$t.json" peak_rss_mb) MB; round $rep"
+    ratios+=("round $rep, $t core(s): $(awk -v a="$rr" -v b="$lr" 'BEGIN {printf "%.2f", a / b}')x;")
+  done
 done
+echo "run_bench: rootdem / LAMMPS ${ratios[*]}" >&2
 
 # One paper-bed run end to end (consolidation, 0.20 s growth, 16 frames, analysis) on 2 cores,
 # then the same run with its bed cached.
