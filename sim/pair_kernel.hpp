@@ -10,30 +10,16 @@
 #include <immintrin.h>
 #endif
 
-#include "common/aligned_allocator.hpp"
 #include "sim/contact_params.hpp"
 #include "sim/pair_list.hpp"
-#include "sim/particles.hpp"
+#include "sim/pair_rows.hpp"
 
 namespace rootdem {
 
-// Rows the kernel reads, one pair of rows per soil element, packed from the state each pass.
-struct PairKinematicRows {
-  CacheAlignedDoubles motion;  // 4 per element: x, y, vx, vy
-  CacheAlignedDoubles spin;    // 2 per element: w·r (the contact point's speed from spin), r
-  void resize(std::size_t elements) {
-    motion.resize(4 * elements);
-    spin.resize(2 * elements);
-  }
-};
-
-// Packs elements [begin, end) of the state into `rows` (sized for them beforehand).
-void pack_pair_rows(std::size_t begin, std::size_t end, const ParticleState& state, const ParticleProps& props,
-                    PairKinematicRows& rows);
-
 // The law on pairs [begin, end) of `pairs`: updates their shear springs and writes each pair's
-// force record (pair_list.hpp: the force on the lower element, the shear force). `table` is the species contact table
-// indexed by the pair's kind. The same arithmetic, operation for operation, with or without AVX.
+// force record (pair_list.hpp: the force on the lower element, the shear force). `table` is the
+// species contact table indexed by the pair's kind. The same arithmetic, operation for operation,
+// with or without AVX.
 void pair_kernel(std::size_t begin, std::size_t end, const PairKinematicRows& rows, PairList& pairs,
                  const ContactParams* table, double dt_s);
 

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "sim/cell_grid.hpp"
-#include "sim/pair_kernel.hpp"
 #include "sim/pair_list.hpp"
+#include "sim/pair_rows.hpp"
 #include "sim/particles.hpp"
 #include "sim/scene.hpp"
 #include "sim/species.hpp"

@@ -110,7 +110,7 @@ TEST(PairKernel, EqualsTheContactLawToTheBitForEveryStartAndTail) {
   int touching = 0, sliding = 0;
   for (std::size_t k = 0; k < n; ++k) {
     double shear = b.pairs.shear_N[k];
-    const auto f = reference_record(b, k, 1e-5, shear);
+    reference_record(b, k, 1e-5, shear);  // the updated (capped) shear spring
     const auto& p = b.particles.props;
     const auto& s = b.particles.state;
     const std::uint32_t i = b.pairs.lower[k], j = b.pairs.partner[k];
@@ -118,7 +118,6 @@ TEST(PairKernel, EqualsTheContactLawToTheBitForEveryStartAndTail) {
     const ContactParams& c = b.table[b.pairs.kind[k]];
     touching += overlap > 0;
     sliding += overlap > 0 && std::fabs(std::fabs(shear) - c.mu * c.kn_N_m * overlap) < 1e-12 * (1 + std::fabs(shear));
-    (void)f;
   }
   ASSERT_GT(touching, 5) << "the random bed must hold touching pairs";
   ASSERT_GT(sliding, 0) << "and pairs past their Coulomb limit";
