@@ -85,19 +85,29 @@ void build_pair_list(const ParticleState& s, const ParticleProps& p, const CellG
     for (std::size_t i = lo; i < hi; ++i) {
       const int c = cell[i];
       const int cx = grid.cell_x(c), cy = grid.cell_y(c);
+      const int x0 = std::max(0, cx - 1), x1 = std::min(grid.nx() - 1, cx + 1);
+      const int y0 = std::max(0, cy - 1), y1 = std::min(grid.ny() - 1, cy + 1);
       const std::size_t before = part.size();
-      for (int yy = std::max(0, cy - 1); yy <= std::min(grid.ny() - 1, cy + 1); ++yy) {
-        for (int xx = std::max(0, cx - 1); xx <= std::min(grid.nx() - 1, cx + 1); ++xx) {
-          const int cc = yy * grid.nx() + xx;
-          for (std::uint32_t q = grid.start(cc); q < grid.start(cc + 1); ++q) {
-            const std::uint32_t j = items[q];
-            if (j <= i) continue;
-            const double dx = x[j] - x[i], dy = y[j] - y[i];
-            const double reach = r[i] + r[j] + skin_m;
-            if (dx * dx + dy * dy < reach * reach) part.push_back(j);
-          }
+      // Room for every candidate, then a branch-free filter: whether a candidate is a higher index
+      // within reach is a coin toss the branch predictor loses (it cost most of a rebuild).
+      std::size_t candidates = 0;
+      for (int yy = y0; yy <= y1; ++yy)
+        candidates += grid.start(yy * grid.nx() + x1 + 1) - grid.start(yy * grid.nx() + x0);
+      part.resize(before + candidates);
+      std::uint32_t* out = part.data() + before;
+      std::size_t kept = 0;
+      const auto ii = static_cast<std::uint32_t>(i);
+      for (int yy = y0; yy <= y1; ++yy) {
+        // The cells of one row of the stencil are consecutive in the grid's item order.
+        for (std::uint32_t q = grid.start(yy * grid.nx() + x0); q < grid.start(yy * grid.nx() + x1 + 1); ++q) {
+          const std::uint32_t j = items[q];
+          const double dx = x[j] - x[i], dy = y[j] - y[i];
+          const double reach = r[i] + r[j] + skin_m;
+          out[kept] = j;
+          kept += static_cast<std::size_t>((j > ii) & (dx * dx + dy * dy < reach * reach));
         }
       }
+      part.resize(before + kept);
       // Partners in increasing index order: the list's content then depends only on positions.
       std::sort(part.begin() + static_cast<std::ptrdiff_t>(before), part.end());
       count[i - lo] = static_cast<std::uint32_t>(part.size() - before);
