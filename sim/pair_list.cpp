@@ -20,9 +20,11 @@ inline double carried_shear(const PairList& old, std::uint32_t i, std::uint32_t 
 
 }  // namespace
 
-void finish_pair_list(PairList& list, std::size_t n, const ParticleProps& props) {
+void finish_pair_list(PairList& list, std::size_t n, const ParticleProps& props, int threads) {
+  const int nt = std::max(1, threads);
   list.lower.resize(list.partner.size());
   list.kind.resize(list.partner.size());
+#pragma omp parallel for schedule(static) num_threads(nt)
   for (std::size_t i = 0; i < n; ++i)
     for (std::uint32_t k = list.offset[i]; k < list.offset[i + 1]; ++k) {
       list.lower[k] = static_cast<std::uint32_t>(i);
@@ -36,19 +38,18 @@ void finish_pair_list(PairList& list, std::size_t n, const ParticleProps& props)
   // Pairs are visited in increasing k, so each element's reverse list is sorted: a fixed order.
   for (std::size_t k = 0; k < list.partner.size(); ++k)
     list.rev_pair[fill[list.partner[k]]++] = static_cast<std::uint32_t>(k);
-  // One extra force record at the end stays zero: it pads the fixed-width reverse rows.
+  // One extra force record at the end stays zero: it pads the fixed-width rows.
   const std::uint32_t zero = static_cast<std::uint32_t>(list.partner.size());
-  list.rev_rows.assign(n * PairList::kRevSlots, zero);
-  list.own_rows.assign(n * PairList::kOwnSlots, zero);
+  list.rev_rows.resize(n * PairList::kRevSlots);
+  list.own_rows.resize(n * PairList::kOwnSlots);
+#pragma omp parallel for schedule(static) num_threads(nt)
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t first = list.offset[i];
-    const std::uint32_t count = std::min(list.offset[i + 1] - first, PairList::kOwnSlots);
-    for (std::uint32_t q = 0; q < count; ++q) list.own_rows[i * PairList::kOwnSlots + q] = first + q;
-  }
-  for (std::size_t j = 0; j < n; ++j) {
-    const std::uint32_t first = list.rev_offset[j];
-    const std::uint32_t count = std::min(list.rev_offset[j + 1] - first, PairList::kRevSlots);
-    for (std::uint32_t q = 0; q < count; ++q) list.rev_rows[j * PairList::kRevSlots + q] = list.rev_pair[first + q];
+    const std::uint32_t owned = list.offset[i + 1] - list.offset[i];
+    for (std::uint32_t q = 0; q < PairList::kOwnSlots; ++q)
+      list.own_rows[i * PairList::kOwnSlots + q] = q < owned ? list.offset[i] + q : zero;
+    const std::uint32_t upper = list.rev_offset[i + 1] - list.rev_offset[i];
+    for (std::uint32_t q = 0; q < PairList::kRevSlots; ++q)
+      list.rev_rows[i * PairList::kRevSlots + q] = q < upper ? list.rev_pair[list.rev_offset[i] + q] : zero;
   }
   list.force.assign(PairList::kForceStride * (list.partner.size() + 1), 0.0);
 }
@@ -130,7 +131,7 @@ void build_pair_list(const ParticleState& s, const ParticleProps& p, const CellG
   for (std::size_t a = 0; a < n; ++a)
     for (std::uint32_t k = list.offset[a]; k < list.offset[a + 1]; ++k)
       list.shear_N[k] = carried_shear(old, static_cast<std::uint32_t>(a), list.partner[k]);
-  finish_pair_list(list, n, p);
+  finish_pair_list(list, n, p, threads);
 }
 
 PairList permute_pair_history(const PairList& old, const std::vector<std::uint32_t>& new_index) {

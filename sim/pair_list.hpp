@@ -47,8 +47,9 @@ void build_pair_list(const ParticleState& s, const ParticleProps& p, const CellG
                      std::size_t count, double skin_m, const PairList& old, PairList& list, int threads);
 
 // Derives the lower-index, species-pair, reverse lists and force buffers from offset/partner (after
-// a build or load).
-void finish_pair_list(PairList& list, std::size_t n, const ParticleProps& props);
+// a build or load), the per-element parts on up to `threads` threads (the result does not depend
+// on how many).
+void finish_pair_list(PairList& list, std::size_t n, const ParticleProps& props, int threads = 1);
 
 // Re-indexes a list after particles were permuted: new_index[old] gives each element's new index.
 // Only pairs with non-zero history are kept (the others carry nothing).

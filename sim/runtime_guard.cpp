@@ -48,16 +48,28 @@ void RuntimeGuard::check_now(const World& world) {
   const auto& s = world.particles().state;
   const auto& p = world.particles().props;
   const auto& box = world.box();
-  for (std::uint32_t i = 0; i < world.particles().size(); ++i) {
-    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.vx[i]) || !std::isfinite(s.vy[i]) ||
-        !std::isfinite(s.w[i]))
-      fail(world, describe(world, i) + " has a non-finite position or velocity");
+  auto non_finite = [&](std::size_t i) {
+    return !std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.vx[i]) || !std::isfinite(s.vy[i]) ||
+           !std::isfinite(s.w[i]);
+  };
+  auto outside = [&](std::size_t i) {
     const double r = p.radius_m[i];
-    if (s.x[i] < -r || s.x[i] > box.width_m + r || s.y[i] < -r || (box.lid && s.y[i] > box.height_m + r)) {
-      std::ostringstream out;
-      out << describe(world, i) << " left the box at (" << s.x[i] * 1e3 << ", " << s.y[i] * 1e3 << ") mm";
-      fail(world, out.str());
-    }
+    return s.x[i] < -r || s.x[i] > box.width_m + r || s.y[i] < -r || (box.lid && s.y[i] > box.height_m + r);
+  };
+  // The first element in index order that fails either test (a parallel minimum: the same element
+  // and message whatever the threads).
+  const std::size_t n = world.particles().size();
+  std::size_t first_bad = n;
+  const int threads = n >= numerics_.parallel_min_elements ? world.max_threads() : 1;
+#pragma omp parallel for schedule(static) reduction(min : first_bad) num_threads(threads)
+  for (std::size_t i = 0; i < n; ++i)
+    if (non_finite(i) || outside(i)) first_bad = std::min(first_bad, i);
+  if (first_bad < n) {
+    const auto i = static_cast<std::uint32_t>(first_bad);
+    if (non_finite(i)) fail(world, describe(world, i) + " has a non-finite position or velocity");
+    std::ostringstream out;
+    out << describe(world, i) << " left the box at (" << s.x[i] * 1e3 << ", " << s.y[i] * 1e3 << ") mm";
+    fail(world, out.str());
   }
   const auto worst = world.worst_overlap();
   if (worst.fraction > numerics_.guard_overlap_fraction) {

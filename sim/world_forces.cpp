@@ -160,20 +160,40 @@ World::Energy World::energy() const {
 World::WorstOverlap World::worst_overlap() const {
   const auto& s = particles_.state;
   const auto& p = particles_.props;
-  WorstOverlap worst;
   const PairList& L = pairs_;
-  for (std::size_t k = 0; k < L.pairs(); ++k) {
-    const std::uint32_t i = L.lower[k], j = L.partner[k];
-    const double overlap = p.radius_m[i] + p.radius_m[j] - std::hypot(s.x[j] - s.x[i], s.y[j] - s.y[i]);
-    const double frac = overlap / std::min(p.radius_m[i], p.radius_m[j]);
-    if (frac > worst.fraction) worst = {frac, i, j};
-  }
   const int walls = box_.lid ? 4 : 3;
-  for (std::uint32_t i = 0; i < particles_.size(); ++i)
-    for (int wall = 0; wall < walls; ++wall) {
-      const double frac = (p.radius_m[i] - wall_plane(box_, wall, s.x[i], s.y[i]).distance_m) / p.radius_m[i];
-      if (frac > worst.fraction) worst = {frac, i, i};
+  // The first largest overlap in the order pairs, then walls by element (ties keep the earlier):
+  // each thread takes a contiguous range, and the ranges are combined in order with the same
+  // strict comparison, so the answer does not depend on the number of threads.
+  auto better = [](WorstOverlap& best, double frac, std::uint32_t i, std::uint32_t j) {
+    if (frac > best.fraction) best = {frac, i, j};
+  };
+  std::vector<WorstOverlap> pair_best, wall_best;
+  const int threads = soil_count_ >= scene_.numerics.parallel_min_elements ? max_threads_ : 1;
+#pragma omp parallel num_threads(threads)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+#pragma omp single
+    {
+      pair_best.assign(nt, WorstOverlap{});
+      wall_best.assign(nt, WorstOverlap{});
     }
+    WorstOverlap& pb = pair_best[t];
+    for (std::size_t k = L.pairs() * t / nt; k < L.pairs() * (t + 1) / nt; ++k) {
+      const std::uint32_t i = L.lower[k], j = L.partner[k];
+      const double overlap = p.radius_m[i] + p.radius_m[j] - std::hypot(s.x[j] - s.x[i], s.y[j] - s.y[i]);
+      better(pb, overlap / std::min(p.radius_m[i], p.radius_m[j]), i, j);
+    }
+    WorstOverlap& wb = wall_best[t];
+    const std::size_t n = particles_.size();
+    for (auto i = static_cast<std::uint32_t>(n * t / nt); i < n * (t + 1) / nt; ++i)
+      for (int wall = 0; wall < walls; ++wall)
+        better(wb, (p.radius_m[i] - wall_plane(box_, wall, s.x[i], s.y[i]).distance_m) / p.radius_m[i], i, i);
+  }
+  WorstOverlap worst;
+  for (const auto& b : pair_best) better(worst, b.fraction, b.i, b.j);
+  for (const auto& b : wall_best) better(worst, b.fraction, b.i, b.j);
   return worst;
 }
 

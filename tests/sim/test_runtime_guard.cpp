@@ -1,5 +1,6 @@
 // The runtime guard stops a blow-up with the step and the element, and leaves a stable run alone.
 #include <cmath>
+#include <limits>
 #include <gtest/gtest.h>
 
 #include "common/error.hpp"
@@ -156,6 +157,64 @@ TEST(RuntimeGuard, GrowthToleranceIsAFractionOfTheGrowthWorkNotOfTheBedsEnergy) 
   // Before any growth work the floor (0.1 mJ here) is the basis: 10 % of it trips, 1 % does not.
   EXPECT_NE(run(1e-5, 0.0), "");
   EXPECT_EQ(run(1e-6, 0.0), "");
+}
+
+}  // namespace rootdem
+
+namespace rootdem {
+
+namespace {
+
+// Two identical overlapping pairs (A: elements 0-1, B: 2-3, B above A) and, at `threads`, the
+// overlap the world reports as the worst.
+World::WorstOverlap worst_of_two_equal_pairs(int threads) {
+  SceneDef s = test::empty_scene();
+  s.numerics.parallel_min_elements = 0;  // share even four elements between the threads
+  s.numerics.threads = static_cast<std::uint32_t>(threads);
+  World world(s);
+  const double r = s.soil.radii_m[0];
+  for (double y : {0.01, 0.03}) {
+    world.add_soil(0.020, y, 0, 0);
+    world.add_soil(0.020 + 1.5 * r, y, 0, 0);  // dy = 0 in both: the two overlaps are equal to the bit
+  }
+  world.rebuild_now();
+  return world.worst_overlap();
+}
+
+}  // namespace
+
+// The parallel search keeps the serial answer: the first of equal overlaps, whatever the threads.
+TEST(RuntimeGuard, WorstOverlapIsTheFirstOfEqualOnesWhateverTheThreads) {
+  for (int threads : {1, 2}) {
+    const World::WorstOverlap w = worst_of_two_equal_pairs(threads);
+    EXPECT_NEAR(w.fraction, 0.5, 1e-12) << threads;
+    EXPECT_EQ(w.i, 0u) << threads;
+    EXPECT_EQ(w.j, 1u) << threads;
+  }
+}
+
+// Three bad elements (one outside the box, two non-finite): the guard names the first in index
+// order, with its own message, on one thread and on two.
+TEST(RuntimeGuard, NamesTheFirstBadElementWhateverTheThreads) {
+  for (int threads : {1, 2}) {
+    SceneDef scene = small_bed(2.5e-5);
+    scene.numerics.parallel_min_elements = 0;
+    scene.numerics.threads = static_cast<std::uint32_t>(threads);
+    World world(scene);
+    place_soil(world, scene, {});
+    RuntimeGuard guard(scene.numerics);
+    guard.begin_phase(world, "test");
+    world.particles().state.w[150] = std::numeric_limits<double>::infinity();
+    world.particles().state.vx[40] = std::numeric_limits<double>::quiet_NaN();
+    world.particles().state.x[20] = -1.0;
+    try {
+      guard.check_now(world);
+      FAIL() << "bad elements not detected";
+    } catch (const SimulationError& e) {
+      EXPECT_NE(std::string(e.what()).find("element 20 "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("left the box"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace rootdem
