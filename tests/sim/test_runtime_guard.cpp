@@ -1,5 +1,6 @@
 // The runtime guard stops a blow-up with the step and the element, and leaves a stable run alone.
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <gtest/gtest.h>
 
@@ -38,6 +39,20 @@ std::string run_guarded(const SceneDef& scene, int steps) {
   return "";
 }
 
+// The message check_now throws once `corrupt` has changed the world after the phase began ("" if
+// it passes).
+std::string message_after(World& world, const NumericsDef& numerics, const std::function<void(World&)>& corrupt) {
+  RuntimeGuard guard(numerics);
+  guard.begin_phase(world, "test");
+  corrupt(world);
+  try {
+    guard.check_now(world);
+  } catch (const SimulationError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 }  // namespace
 
 TEST(RuntimeGuard, StableRunPasses) { EXPECT_EQ(run_guarded(small_bed(2.5e-5), 6000), ""); }
@@ -54,16 +69,12 @@ TEST(RuntimeGuard, NonFiniteStateIsReported) {
   const SceneDef scene = small_bed(2.5e-5);
   World world(scene);
   place_soil(world, scene, {});
-  RuntimeGuard guard(scene.numerics);
-  guard.begin_phase(world, "test");
-  world.particles().state.vx[7] = std::numeric_limits<double>::quiet_NaN();
-  try {
-    guard.check_now(world);
-    FAIL() << "NaN not detected";
-  } catch (const SimulationError& e) {
-    EXPECT_NE(std::string(e.what()).find("element 7"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
-  }
+  const std::string msg = message_after(world, scene.numerics, [](World& w) {
+    w.particles().state.vx[7] = std::numeric_limits<double>::quiet_NaN();
+  });
+  ASSERT_NE(msg, "") << "NaN not detected";
+  EXPECT_NE(msg.find("element 7"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("non-finite"), std::string::npos) << msg;
 }
 
 TEST(RuntimeGuard, EnergyRiseWithoutInputIsReported) {
@@ -202,18 +213,14 @@ TEST(RuntimeGuard, NamesTheFirstBadElementWhateverTheThreads) {
     scene.numerics.threads = static_cast<std::uint32_t>(threads);
     World world(scene);
     place_soil(world, scene, {});
-    RuntimeGuard guard(scene.numerics);
-    guard.begin_phase(world, "test");
-    world.particles().state.w[150] = std::numeric_limits<double>::infinity();
-    world.particles().state.vx[40] = std::numeric_limits<double>::quiet_NaN();
-    world.particles().state.x[20] = -1.0;
-    try {
-      guard.check_now(world);
-      FAIL() << "bad elements not detected";
-    } catch (const SimulationError& e) {
-      EXPECT_NE(std::string(e.what()).find("element 20 "), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("left the box"), std::string::npos) << e.what();
-    }
+    const std::string msg = message_after(world, scene.numerics, [](World& w) {
+      w.particles().state.w[150] = std::numeric_limits<double>::infinity();
+      w.particles().state.vx[40] = std::numeric_limits<double>::quiet_NaN();
+      w.particles().state.x[20] = -1.0;
+    });
+    ASSERT_NE(msg, "") << "bad elements not detected";
+    EXPECT_NE(msg.find("element 20 "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("left the box"), std::string::npos) << msg;
   }
 }
 
