@@ -39,27 +39,21 @@ void World::compute_pair_forces(double dt) {
   const ContactParams* table = &species_.between(0, 0);
   const std::size_t soil = soil_count_;
   pair_rows_.resize(soil);
-  if (all_awake_) {
-    const std::size_t n = L.pairs();
+  const bool all = all_awake_;
+  const std::size_t n = all ? L.pairs() : active_pair_runs_.size();
+  const PairRun* act = active_pair_runs_.data();
 #pragma omp parallel num_threads(threads_)
-    {
-      const auto t = static_cast<std::size_t>(omp_get_thread_num());
-      const auto nt = static_cast<std::size_t>(omp_get_num_threads());
-      pack_pair_rows(soil * t / nt, soil * (t + 1) / nt, s, p, pair_rows_);
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+    // Every soil row, sleeping ones too: they are partners.
+    pack_pair_rows(soil * t / nt, soil * (t + 1) / nt, s, p, pair_rows_);
 #pragma omp barrier
+    if (all) {
       pair_kernel(n * t / nt, n * (t + 1) / nt, pair_rows_, L, table, dt);
-    }
-  } else {
-    // Some elements sleep: only the runs of pairs with an awake side (each pair is independent, so
-    // the dynamic schedule cannot change a result). Sleeping rows are packed too: they are partners.
-    const std::size_t n = active_pair_runs_.size();
-    const PairRun* act = active_pair_runs_.data();
-#pragma omp parallel num_threads(threads_)
-    {
-      const auto t = static_cast<std::size_t>(omp_get_thread_num());
-      const auto nt = static_cast<std::size_t>(omp_get_num_threads());
-      pack_pair_rows(soil * t / nt, soil * (t + 1) / nt, s, p, pair_rows_);
-#pragma omp barrier
+    } else {
+      // Some elements sleep: only the runs of pairs with an awake side (each pair is independent,
+      // so the dynamic schedule cannot change a result).
 #pragma omp for schedule(dynamic, 8)
       for (std::size_t a = 0; a < n; ++a) pair_kernel(act[a].begin, act[a].end, pair_rows_, L, table, dt);
     }
