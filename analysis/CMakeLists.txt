@@ -33,6 +33,7 @@ add_library(rootdem_analysis STATIC
   solid_objects.cpp
   skeleton_metrics.cpp
   straight_edges.cpp
+  thinning_tiles.cpp
   summary_csv.cpp
   threshold.cpp
   trace_agreement.cpp

@@ -1,10 +1,10 @@
 #include "analysis/skeleton.hpp"
 
 #include "analysis/skeleton_metrics.hpp"
+#include "analysis/thinning_tiles.hpp"
 
 #include <array>
 #include <cmath>
-#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc.hpp>
 #include <vector>
@@ -35,20 +35,6 @@ int crossing_number(const cv::Mat& s, int x, int y) {
   return transitions;
 }
 
-namespace {
-
-struct ThinningTask {
-  int label;
-  cv::Rect interior;  // pixels this task writes
-  cv::Rect context;   // pixels it reads: interior plus halo, inside the component's box
-};
-
-constexpr int kTile = 32;
-// The radius that sets a tile's halo is looked up this far around the tile.
-constexpr int kRadiusSearch = 24;
-
-}  // namespace
-
 cv::Mat thin(const cv::Mat& mask, ThinningMethod method, const cv::Mat& distance_in) {
   CV_Assert(mask.type() == CV_8UC1);
   cv::Mat out = cv::Mat::zeros(mask.size(), CV_8UC1);
@@ -56,55 +42,8 @@ cv::Mat thin(const cv::Mat& mask, ThinningMethod method, const cv::Mat& distance
   const int n = cv::connectedComponentsWithStats(mask != 0, labels, stats, centroids, 8, CV_32S);
   if (n <= 1) return out;
   const cv::Mat distance = distance_in.empty() ? distance_to_background(mask) : distance_in;
-  // Each thinning iteration (two sub-passes) carries information two pixels, and about radius + 2
-  // iterations finish a root that thick; thin parts need a thinner halo than the crown.
-  auto halo_for = [&](const cv::Rect& region) {
-    double radius = 0;
-    cv::minMaxLoc(distance(region), nullptr, &radius);
-    return 2 * (static_cast<int>(std::ceil(radius)) + 3);
-  };
-  const cv::Rect image(0, 0, mask.cols, mask.rows);
-  std::vector<ThinningTask> tasks;
-  for (int i = 1; i < n; ++i) {
-    const cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
-                       stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
-    if (box.width <= 2 * kTile && box.height <= 2 * kTile) {
-      tasks.push_back({i, box, box});
-      continue;
-    }
-    for (int y = box.y; y < box.y + box.height; y += kTile) {
-      for (int x = box.x; x < box.x + box.width; x += kTile) {
-        const cv::Rect interior = cv::Rect(x, y, kTile, kTile) & box;
-        if (cv::countNonZero(labels(interior) == i) == 0) continue;
-        const cv::Rect around = cv::Rect(interior.x - kRadiusSearch, interior.y - kRadiusSearch,
-                                         interior.width + 2 * kRadiusSearch, interior.height + 2 * kRadiusSearch) & image;
-        const int halo = halo_for(around);
-        const cv::Rect context = cv::Rect(interior.x - halo, interior.y - halo, interior.width + 2 * halo,
-                                          interior.height + 2 * halo) & box;
-        tasks.push_back({i, interior, context});
-      }
-    }
-  }
   const int type = method == ThinningMethod::guo_hall ? cv::ximgproc::THINNING_GUOHALL : cv::ximgproc::THINNING_ZHANGSUEN;
-  cv::parallel_for_(cv::Range(0, static_cast<int>(tasks.size())), [&](const cv::Range& range) {
-    for (int t = range.start; t < range.end; ++t) {
-      const ThinningTask& task = tasks[static_cast<std::size_t>(t)];
-      // OpenCV 4.6 divides the input by 255, so the component must be exactly 0/255.
-      cv::Mat component = labels(task.context) == task.label;
-      cv::Mat padded, thinned;
-      cv::copyMakeBorder(component, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
-      cv::ximgproc::thinning(padded, thinned, type);
-      const cv::Point shift = task.interior.tl() - task.context.tl() + cv::Point(1, 1);
-      // Tasks write disjoint interiors and only set pixels of their own component: race-free.
-      for (int y = 0; y < task.interior.height; ++y) {
-        const auto* src = thinned.ptr<unsigned char>(y + shift.y) + shift.x;
-        const int* lab = labels.ptr<int>(task.interior.y + y) + task.interior.x;
-        auto* dst = out.ptr<unsigned char>(task.interior.y + y) + task.interior.x;
-        for (int x = 0; x < task.interior.width; ++x)
-          if (src[x] && lab[x] == task.label) dst[x] = 255;
-      }
-    }
-  });
+  thin_tiles(labels, plan_thinning_tiles(labels, stats, n, distance), type, out);
   return out;
 }
 

@@ -14,7 +14,8 @@ const char* to_string(ThinningMethod m);
 // - each 8-connected component is thinned alone, in its bounding box padded by one pixel
 //   (OpenCV's thinning never alters the outermost row and column, and a pixel's fate depends only
 //   on its own component);
-// - a large component is cut into tiles with a halo, empty tiles are skipped, and tiles run in
+// - a large component is cut into tiles with a halo (thinning_tiles.hpp: each tile shrunk to its
+//   root pixels, tiles of a column or row merged where that visits fewer pixels), and tiles run in
 //   parallel: a thinning pass moves information one pixel, the passes needed are bounded by the
 //   thickest radius, so a halo of twice that many pixels keeps each tile's interior exact.
 // `distance` is the mask's distance transform when the caller has it (computed otherwise).
