@@ -31,6 +31,7 @@ add_library(rootdem_analysis STATIC
   segmentation.cpp
   skeleton.cpp
   solid_objects.cpp
+  stem_detector.cpp
   skeleton_metrics.cpp
   straight_edges.cpp
   thinning_tiles.cpp

@@ -19,6 +19,7 @@ const char* to_string(RemovalReason r) {
     case RemovalReason::shoot: return "shoot";
     case RemovalReason::above_surface: return "above_surface";
     case RemovalReason::excluded: return "excluded";
+    case RemovalReason::stem: return "stem";
   }
   return "?";
 }
@@ -38,6 +39,7 @@ cv::Scalar overlay_colour(RemovalReason r) {
     case RemovalReason::shoot: return {0, 200, 0};           // green
     case RemovalReason::above_surface: return {120, 220, 120}; // pale green
     case RemovalReason::excluded: return {80, 40, 40};       // dark blue-grey
+    case RemovalReason::stem: return {0, 140, 110};          // olive
   }
   return {0, 0, 0};
 }

@@ -21,8 +21,9 @@ enum class RemovalReason : std::uint8_t {
   shoot,         // green plant tissue
   above_surface, // above the surface line of agar or soil: cotyledons, shoots, the lid
   excluded,      // outside the --roi or above --exclude-above-y
+  stem,          // a cut stem on a root crown: a thick even ribbon at the crown's top
 };
-inline constexpr int kRemovalReasons = 13;
+inline constexpr int kRemovalReasons = 14;
 
 const char* to_string(RemovalReason r);
 // BGR colour of the reason in the debug overlay.

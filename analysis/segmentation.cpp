@@ -1,6 +1,7 @@
 #include "analysis/segmentation.hpp"
 
 #include <algorithm>
+#include <vector>
 #include <opencv2/imgproc.hpp>
 
 #include "analysis/solid_objects.hpp"
@@ -13,6 +14,7 @@
 #include "analysis/polarity.hpp"
 #include "analysis/seed_detector.hpp"
 #include "analysis/skeleton_metrics.hpp"
+#include "analysis/stem_detector.hpp"
 #include "analysis/straight_edges.hpp"
 #include "analysis/threshold.hpp"
 
@@ -216,6 +218,9 @@ Segmentation segment_roots(const cv::Mat& image, const SegmentationOptions& opti
       so.max_hole_area_px = 25.0 * o.max_root_width_px * o.max_root_width_px;
       remove(find_seeds(mask, distance, for_background, so), RemovalReason::seed);
     }
+    // After the seeds, whose pixels are gone from the mask (the distance map still counts them,
+    // which matters only next to a seed, where crowns have no stems).
+    if (nr.stems) remove(find_cut_stems(mask, distance, s.typical_root_radius_px, for_background), RemovalReason::stem);
   }
 
   ObjectFilterOptions filter;
@@ -227,6 +232,7 @@ Segmentation segment_roots(const cv::Mat& image, const SegmentationOptions& opti
   ObjectFilterResult objects = filter_root_objects(mask, filter, edges);
   merge_removed(s.removed, objects.reasons);
   s.mask = objects.mask;
+
   s.objects_kept = objects.kept;
   s.objects_removed_small = objects.removed_small;
   s.objects_removed_shape = objects.removed_shape;

@@ -26,6 +26,7 @@ struct NonRootOptions {
   bool handwriting = true;     // rows of letter-sized marks
   bool shoots = true;          // green tissue (green_tissue.hpp)
   bool seeds = true;           // thick compact blobs (seed_detector.hpp)
+  bool stems = true;           // cut stems on root crowns (stem_detector.hpp)
   bool straight_edges = true;  // long straight lines (straight_edges.hpp)
 };
 

@@ -14,6 +14,7 @@ rootdem_gtest_suite(rootdem_analysis_tests SOURCE_DIR LABELS analysis LIBS rootd
   rsml_trace_test.cpp
   segmentation_test.cpp
   skeleton_test.cpp
+  stem_detector_test.cpp
   thinning_tiles_test.cpp
   synthetic_photo.cpp
   synthetic_scene.cpp

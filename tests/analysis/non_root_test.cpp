@@ -200,6 +200,12 @@ void draw_shoot(cv::Mat& mask, cv::Point2d base) {
   cv::ellipse(mask, cv::Point(cvRound(base.x) - 30, cvRound(base.y) - 150), {28, 9}, -15, 0, 360, 255, cv::FILLED);
 }
 
+// A cut stem, four main-root widths thick and as dark as the roots (a woody stem on a crown).
+void draw_stem(cv::Mat& mask, cv::Point2d base) {
+  const std::vector<cv::Point2d> stem{base, base + cv::Point2d(6, -70), base + cv::Point2d(18, -140)};
+  testing::draw_polyline(mask, stem, 255, 24);
+}
+
 class AtTheTopOfTheRoot : public ::testing::TestWithParam<AtTheRootsTop> {};
 
 TEST_P(AtTheTopOfTheRoot, IsDropped) {
@@ -222,7 +228,10 @@ INSTANTIATE_TEST_SUITE_P(
                       &NonRootOptions::seeds, RemovalReason::seed},
         // A green stem with a leaf.
         AtTheRootsTop{"shoot", Background::grey_scan, 0.3, draw_shoot, cv::Scalar(40, 150, 60), 7,
-                      &NonRootOptions::shoots, RemovalReason::shoot}),
+                      &NonRootOptions::shoots, RemovalReason::shoot},
+        // A stem of the roots' own colour: only its shape and place tell it apart.
+        AtTheRootsTop{"stem", Background::grey_scan, 0.3, draw_stem, cv::Scalar(70, 70, 70), 8,
+                      &NonRootOptions::stems, RemovalReason::stem}),
     [](const ::testing::TestParamInfo<AtTheRootsTop>& info) { return std::string(info.param.name); });
 
 TEST(NonRoot, ExcludeAboveYAndRoiDropWhatNoRuleCanKnow) {

@@ -1,0 +1,40 @@
+#pragma once
+// Cut stems in a root mask: the shoot's base left on an excavated root crown (the DIRT protocol
+// photographs crowns with the stem cut a few centimetres above them, pointing up). Its colour is
+// often that of the roots (woody, tan or brown), so it is found by shape and position: a ribbon
+// much thicker than the roots, of even width, running from the top of the crown's object to where
+// the crown begins (the mask splits into roots, thins or swells into a mass).
+#include <opencv2/core.hpp>
+
+namespace rootdem::analysis {
+
+struct StemOptions {
+  // A stem is much thicker than the roots: its radius at least this many typical root radii (the
+  // seed detector's rule for "much thicker").
+  double thickness_ratio = 2.5;
+  // It starts near the object's top: within this many of those radii of the topmost pixel.
+  double start_search_radii = 4.0;
+  // And it is a ribbon, longer than a seed can be (seed_detector.hpp: at most three widths long):
+  // at least this many of its radii from its first thick ring to the crown.
+  double min_length_radii = 6.0;
+  // Along the stem the cross-section's largest radius stays within these factors of the stem's
+  // scale (its largest radius one diameter past its start), and its thick part stays one piece no
+  // wider than this many radii: the crown begins where that stops for longer than one radius.
+  double min_radius_factor = 0.6;
+  double max_radius_factor = 1.6;
+  double max_thick_extent_radii = 3.5;
+  // The line filter sees a thick stem's rim: holes whose inside looks like the roots are filled
+  // first (mask_holes.hpp), whatever their size (a stem's inside can be larger than any seed).
+  double max_hole_area_px = 1e300;
+};
+
+// Pixels of cut stems in `mask` (CV_8UC1, roots != 0). `distance` is the mask's distance map,
+// `typical_radius_px` the roots' typical radius (typical_root_radius), `feature` the 8-bit image
+// segmentation thresholded, roots bright (empty: no holes are filled). Each object with a part as
+// thick as a stem, not touching the image's border, is walked from its topmost pixel in rings of
+// equal geodesic distance; the rings of the stem are those whose thickest part keeps the stem's
+// radius. `count` receives the number of stems.
+cv::Mat find_cut_stems(const cv::Mat& mask, const cv::Mat& distance, double typical_radius_px,
+                       const cv::Mat& feature = {}, const StemOptions& options = {}, int* count = nullptr);
+
+}  // namespace rootdem::analysis

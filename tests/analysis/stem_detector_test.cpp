@@ -1,0 +1,107 @@
+// Cut stems on root crowns, found by shape alone: a thick even ribbon from the top of the object
+// to where the crown begins. Masks drawn here; each stem case has a case without a stem (or with
+// the stem too thin, or leading nowhere) that must find none.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "analysis/seed_detector.hpp"
+#include "analysis/skeleton_metrics.hpp"
+#include "analysis/stem_detector.hpp"
+
+namespace rootdem::analysis {
+namespace {
+
+const cv::Size kSize(500, 800);
+
+// Thin roots fanning out downwards from `crown`.
+void draw_roots(cv::Mat& m, cv::Point crown, int width) {
+  cv::RNG rng(5);
+  for (int i = 0; i < 9; ++i) {
+    cv::Point p = crown;
+    double a = CV_PI / 2 + (i - 4) * 0.22;
+    for (int k = 0; k < 14; ++k) {
+      a += rng.gaussian(0.08);
+      const cv::Point q = p + cv::Point(cvRound(22 * std::cos(a)), cvRound(22 * std::sin(a)));
+      cv::line(m, p, q, 255, width);
+      p = q;
+    }
+  }
+}
+
+struct Found {
+  cv::Mat stem;
+  int count = 0;
+};
+
+Found find(const cv::Mat& m) {
+  const cv::Mat d = distance_to_background(m);
+  Found f;
+  f.stem = find_cut_stems(m, d, typical_root_radius(d), {}, {}, &f.count);
+  return f;
+}
+
+double share(const cv::Mat& part, const cv::Mat& of) {
+  return static_cast<double>(cv::countNonZero(part & of)) / std::max(1, cv::countNonZero(of));
+}
+
+TEST(CutStem, ThickRibbonAboveACrownIsFoundAndTheRootsKept) {
+  for (double tilt : {0.0, 0.5, 1.0}) {  // upright, leaning, diagonal (rad from vertical, times 0.75)
+    cv::Mat stem = cv::Mat::zeros(kSize, CV_8UC1), roots = stem.clone();
+    const cv::Point crown(250, 230);
+    const cv::Point cut = crown + cv::Point(cvRound(170 * std::sin(0.75 * tilt)), -cvRound(170 * std::cos(0.75 * tilt)));
+    cv::line(stem, cut, crown, 255, 24);
+    draw_roots(roots, crown, 3);
+    const cv::Mat mask = stem | roots;
+    const Found f = find(mask);
+    EXPECT_EQ(f.count, 1) << "tilt " << tilt;
+    const cv::Mat stem_only = stem & ~roots;
+    EXPECT_GE(share(f.stem, stem_only), 0.85) << "tilt " << tilt;
+    cv::Mat near_stem;
+    cv::dilate(stem, near_stem, cv::getStructuringElement(cv::MORPH_ELLIPSE, {31, 31}));
+    const cv::Mat far_roots = roots & ~near_stem;
+    EXPECT_EQ(cv::countNonZero(f.stem & far_roots), 0) << "tilt " << tilt;
+  }
+}
+
+TEST(CutStem, StemIntoAThickerRootMassIsFound) {
+  // A dense crown, thicker than the stem (hemp, cassava): the stem ends where the mask swells.
+  cv::Mat m = cv::Mat::zeros(kSize, CV_8UC1);
+  cv::line(m, {250, 40}, {250, 220}, 255, 22);
+  cv::ellipse(m, cv::Point(250, 330), cv::Size(70, 110), 0, 0, 360, 255, cv::FILLED);
+  draw_roots(m, {250, 420}, 3);
+  const Found f = find(m);
+  EXPECT_EQ(f.count, 1);
+  EXPECT_GT(cv::countNonZero(f.stem(cv::Rect(0, 40, kSize.width, 150))), 0.85 * 22 * 150);
+  EXPECT_EQ(cv::countNonZero(f.stem(cv::Rect(0, 260, kSize.width, kSize.height - 260))), 0) << "the mass is kept";
+}
+
+TEST(CutStem, NoneWithoutAThickRibbonAtTheTop) {
+  // Controls: the same crown with a stem no thicker than a main root, a thick root on its own
+  // (no crown below it), a seedling's primary root twice as thick as its laterals, and the crown
+  // of the first test touching the image's border.
+  cv::Mat thin_stem = cv::Mat::zeros(kSize, CV_8UC1);
+  cv::line(thin_stem, {250, 60}, {250, 230}, 255, 7);
+  draw_roots(thin_stem, {250, 230}, 3);
+  EXPECT_EQ(find(thin_stem).count, 0);
+
+  cv::Mat lone = cv::Mat::zeros(kSize, CV_8UC1);
+  cv::line(lone, {250, 60}, {250, 450}, 255, 24);
+  cv::line(lone, {100, 100}, {120, 500}, 255, 3);  // thin roots elsewhere set the typical radius
+  cv::line(lone, {400, 100}, {380, 500}, 255, 3);
+  EXPECT_EQ(find(lone).count, 0);
+
+  cv::Mat seedling = cv::Mat::zeros(kSize, CV_8UC1);
+  cv::line(seedling, {250, 40}, {260, 560}, 255, 6);
+  for (int y = 100; y < 500; y += 40) cv::line(seedling, {253, y}, {(y / 40) % 2 ? 380 : 120, y + 60}, 255, 3);
+  EXPECT_EQ(find(seedling).count, 0);
+
+  // A crown whose stem runs off the image's top: a frame's bar looks the same.
+  cv::Mat cut_off = cv::Mat::zeros(kSize, CV_8UC1);
+  cv::line(cut_off, {250, 0}, {250, 230}, 255, 24);
+  draw_roots(cut_off, {250, 230}, 3);
+  EXPECT_EQ(find(cut_off).count, 0);
+}
+
+}  // namespace
+}  // namespace rootdem::analysis
