@@ -1,6 +1,5 @@
 #include "analysis/seed_detector.hpp"
 
-#include "analysis/mask_holes.hpp"
 #include "analysis/skeleton_metrics.hpp"
 
 #include <algorithm>
@@ -33,13 +32,11 @@ double typical_root_radius(const cv::Mat& distance_in) {
 }
 
 
-cv::Mat find_seeds(const cv::Mat& mask_in, const cv::Mat& distance_in, const cv::Mat& feature, const SeedOptions& o,
+cv::Mat find_seeds(const cv::Mat& mask, const cv::Mat& distance, double typical_radius_px, const SeedOptions& o,
                    int* count) {
-  cv::Mat seeds = cv::Mat::zeros(mask_in.size(), CV_8UC1);
+  cv::Mat seeds = cv::Mat::zeros(mask.size(), CV_8UC1);
   if (count) *count = 0;
-  const double radius = std::max(o.min_radius_px, o.thickness_ratio * typical_root_radius(distance_in));
-  const cv::Mat mask = feature.empty() ? mask_in : fill_solid_holes(mask_in, feature, o.max_hole_area_px);
-  const cv::Mat distance = mask.data == mask_in.data ? distance_in : distance_to_background(mask);
+  const double radius = std::max(o.min_radius_px, o.thickness_ratio * typical_radius_px);
   const cv::Mat core = distance >= radius;
   if (cv::countNonZero(core) == 0) return seeds;
   // The thick parts: every disc of that radius that fits inside the mask (an opening).

@@ -18,9 +18,6 @@ struct SeedOptions {
   // And it is much plumper than what leaves it: the thickest part of the mask in that ring has at
   // most this share of the blob's inscribed radius (a root thickening towards its base has not).
   double max_neck_ratio = 0.5;
-  // The line filter sees a seed's rim, not its inside: holes up to this area whose inside is at
-  // least halfway from the background's level to the roots' in `feature` are filled first.
-  double max_hole_area_px = 2500.0;
   // And a seed is where roots start: no part of the mask it touches reaches higher than this many
   // of its radii above its top (a knot where roots cross has roots above it).
   double max_rise_radii = 1.0;
@@ -30,10 +27,12 @@ struct SeedOptions {
 // typical root radius + 0.5 px. 0 for an empty mask.
 double typical_root_radius(const cv::Mat& distance);
 
-// Pixels of seed-like blobs in `mask` (grown by 2 px, their filled inside included); `distance`
-// is the mask's distance map, `feature` the 8-bit image segmentation thresholded (roots bright).
-// `count` receives the number of blobs.
-cv::Mat find_seeds(const cv::Mat& mask, const cv::Mat& distance, const cv::Mat& feature, const SeedOptions& options = {},
+// Pixels of seed-like blobs in `mask` (grown by 2 px, their filled inside included). The line
+// filter sees a seed's rim, not its inside: `mask` is the thresholded mask with its solid holes
+// filled (fill_solid_holes, mask_holes.hpp), `distance` its distance map, `typical_radius_px` the
+// roots' typical radius (typical_root_radius of the unfilled mask). `count` receives the number
+// of blobs.
+cv::Mat find_seeds(const cv::Mat& mask, const cv::Mat& distance, double typical_radius_px, const SeedOptions& options = {},
                    int* count = nullptr);
 
 }  // namespace rootdem::analysis

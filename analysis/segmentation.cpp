@@ -8,6 +8,7 @@
 #include "analysis/green_tissue.hpp"
 #include "analysis/illumination.hpp"
 #include "analysis/label_detector.hpp"
+#include "analysis/mask_holes.hpp"
 #include "analysis/line_filter.hpp"
 #include "analysis/object_filter.hpp"
 #include "analysis/photo_feature.hpp"
@@ -213,14 +214,23 @@ Segmentation segment_roots(const cv::Mat& image, const SegmentationOptions& opti
   {
     const cv::Mat distance = distance_to_background(mask);
     s.typical_root_radius_px = typical_root_radius(distance);
-    if (nr.seeds) {
-      SeedOptions so;
-      so.max_hole_area_px = 25.0 * o.max_root_width_px * o.max_root_width_px;
-      remove(find_seeds(mask, distance, for_background, so), RemovalReason::seed);
+    if (nr.seeds || nr.stems) {
+      // Seeds and stems are thick, and the line filter sees their rims: holes whose inside looks
+      // like the roots (up to a large seed's area) are filled first, once for both.
+      const double max_hole_area_px = 25.0 * o.max_root_width_px * o.max_root_width_px;
+      const cv::Mat solid = fill_solid_holes(mask, for_background, max_hole_area_px);
+      const cv::Mat solid_distance = solid.data == mask.data ? distance : distance_to_background(solid);
+      cv::Mat seeds;
+      if (nr.seeds) {
+        seeds = find_seeds(solid, solid_distance, s.typical_root_radius_px);
+        remove(seeds, RemovalReason::seed);
+      }
+      // Stems after the seeds, whose pixels they leave out (the distance map still counts them,
+      // which matters only next to a seed, where crowns have no stems).
+      if (nr.stems)
+        remove(find_cut_stems(seeds.empty() ? solid : solid & ~seeds, solid_distance, s.typical_root_radius_px),
+               RemovalReason::stem);
     }
-    // After the seeds, whose pixels are gone from the mask (the distance map still counts them,
-    // which matters only next to a seed, where crowns have no stems).
-    if (nr.stems) remove(find_cut_stems(mask, distance, s.typical_root_radius_px, for_background), RemovalReason::stem);
   }
 
   ObjectFilterOptions filter;

@@ -5,8 +5,6 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-#include "analysis/mask_holes.hpp"
-#include "analysis/skeleton_metrics.hpp"
 
 namespace rootdem::analysis {
 
@@ -80,16 +78,13 @@ Object flood_object(const cv::Mat& mask, const cv::Mat& distance, cv::Mat& ids, 
 
 }  // namespace
 
-cv::Mat find_cut_stems(const cv::Mat& mask_in, const cv::Mat& distance_in, double typical_radius_px,
-                       const cv::Mat& feature, const StemOptions& o, int* count) {
-  CV_Assert(mask_in.type() == CV_8UC1 && distance_in.type() == CV_32FC1 && distance_in.size() == mask_in.size());
-  cv::Mat out = cv::Mat::zeros(mask_in.size(), CV_8UC1);
+cv::Mat find_cut_stems(const cv::Mat& mask, const cv::Mat& distance, double typical_radius_px, const StemOptions& o,
+                       int* count) {
+  CV_Assert(mask.type() == CV_8UC1 && distance.type() == CV_32FC1 && distance.size() == mask.size());
+  cv::Mat out = cv::Mat::zeros(mask.size(), CV_8UC1);
   int found = 0;
   if (count) *count = 0;
   if (!(typical_radius_px > 0)) return out;
-  const cv::Mat mask = feature.empty() ? mask_in : fill_solid_holes(mask_in, feature, o.max_hole_area_px);
-  const bool filled = mask.data != mask_in.data && cv::countNonZero(mask) != cv::countNonZero(mask_in);
-  const cv::Mat distance = filled ? distance_to_background(mask) : distance_in;
   // Only objects with a pixel as thick as a stem can be are walked (most photos have none).
   const double thick_enough = o.thickness_ratio * typical_radius_px;
   double peak = 0;

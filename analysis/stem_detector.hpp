@@ -23,18 +23,16 @@ struct StemOptions {
   double min_radius_factor = 0.6;
   double max_radius_factor = 1.6;
   double max_thick_extent_radii = 3.5;
-  // The line filter sees a thick stem's rim: holes whose inside looks like the roots are filled
-  // first (mask_holes.hpp), whatever their size (a stem's inside can be larger than any seed).
-  double max_hole_area_px = 1e300;
 };
 
-// Pixels of cut stems in `mask` (CV_8UC1, roots != 0). `distance` is the mask's distance map,
-// `typical_radius_px` the roots' typical radius (typical_root_radius), `feature` the 8-bit image
-// segmentation thresholded, roots bright (empty: no holes are filled). Each object with a part as
+// Pixels of cut stems in `mask` (CV_8UC1, roots != 0; as for seeds, with its solid holes filled:
+// the line filter sees a stem wider than the widest root as its rim, and segmentation fills
+// insides up to a large seed's area, so a longer hollow stem is not found). `distance` is the mask's
+// distance map, `typical_radius_px` the roots' typical radius (typical_root_radius). Each object with a part as
 // thick as a stem, not touching the image's border, is walked from its topmost pixel in rings of
 // equal geodesic distance; the rings of the stem are those whose thickest part keeps the stem's
 // radius. `count` receives the number of stems.
 cv::Mat find_cut_stems(const cv::Mat& mask, const cv::Mat& distance, double typical_radius_px,
-                       const cv::Mat& feature = {}, const StemOptions& options = {}, int* count = nullptr);
+                       const StemOptions& options = {}, int* count = nullptr);
 
 }  // namespace rootdem::analysis

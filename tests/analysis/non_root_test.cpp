@@ -200,9 +200,11 @@ void draw_shoot(cv::Mat& mask, cv::Point2d base) {
   cv::ellipse(mask, cv::Point(cvRound(base.x) - 30, cvRound(base.y) - 150), {28, 9}, -15, 0, 360, 255, cv::FILLED);
 }
 
-// A cut stem, four main-root widths thick and as dark as the roots (a woody stem on a crown).
+// A cut stem, four main-root widths thick and as dark as the roots (a woody stem on a crown). The
+// line filter sees it as a rim around an inside it fills only up to a large seed's area
+// (segmentation.cpp), so it is drawn about eight of its radii long.
 void draw_stem(cv::Mat& mask, cv::Point2d base) {
-  const std::vector<cv::Point2d> stem{base, base + cv::Point2d(6, -70), base + cv::Point2d(18, -140)};
+  const std::vector<cv::Point2d> stem{base, base + cv::Point2d(4, -50), base + cv::Point2d(12, -100)};
   testing::draw_polyline(mask, stem, 255, 24);
 }
 

@@ -37,7 +37,7 @@ struct Found {
 Found find(const cv::Mat& m) {
   const cv::Mat d = distance_to_background(m);
   Found f;
-  f.stem = find_cut_stems(m, d, typical_root_radius(d), {}, {}, &f.count);
+  f.stem = find_cut_stems(m, d, typical_root_radius(d), {}, &f.count);
   return f;
 }
 
