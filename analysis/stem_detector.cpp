@@ -165,16 +165,21 @@ cv::Mat find_cut_stems(const cv::Mat& mask, const cv::Mat& distance, double typi
     // rings, not thick parts of the crown that the rings reach along thin roots - grown back to
     // the stem's outline, within the object and not past the crown's first ring by more than a
     // radius.
-    cv::Mat core = cv::Mat::zeros(mask.size(), CV_8UC1);
+    // Worked in the object's box with room for the growth, not the whole image.
+    const int grow = 2 * (static_cast<int>(std::ceil(thick)) + 1) + 1;
+    const cv::Rect window = cv::Rect(box.x - grow, box.y - grow, box.width + 2 * grow, box.height + 2 * grow) &
+                            cv::Rect(0, 0, mask.cols, mask.rows);
+    auto at = [&](cv::Point p) { return p - window.tl(); };
+    cv::Mat core = cv::Mat::zeros(window.size(), CV_8UC1);
     for (int k = 0; k < rings.start[static_cast<std::size_t>(end)]; ++k) {
       const cv::Point p = rings.order[static_cast<std::size_t>(k)];
-      if (distance.at<float>(p) >= thick) core.at<unsigned char>(p) = 255;
+      if (distance.at<float>(p) >= thick) core.at<unsigned char>(at(p)) = 255;
     }
     cv::Mat core_parts;
     cv::connectedComponents(core, core_parts, 8, CV_32S);
     std::vector<int> stem_parts;
     for (int k = rings.start[static_cast<std::size_t>(first)]; k < rings.start[static_cast<std::size_t>(cap) + 1]; ++k) {
-      const int part = core_parts.at<int>(rings.order[static_cast<std::size_t>(k)]);
+      const int part = core_parts.at<int>(at(rings.order[static_cast<std::size_t>(k)]));
       if (part > 0 && std::find(stem_parts.begin(), stem_parts.end(), part) == stem_parts.end()) stem_parts.push_back(part);
     }
     for (int y = 0; y < core.rows; ++y) {
@@ -185,12 +190,11 @@ cv::Mat find_cut_stems(const cv::Mat& mask, const cv::Mat& distance, double typi
     }
     // A core pixel is within (radius - thick) of the stem's medial line, whose outline lies a
     // radius away: the outline is within `thick` of the core.
-    const int grow = 2 * (static_cast<int>(std::ceil(thick)) + 1) + 1;
     cv::dilate(core, core, cv::getStructuringElement(cv::MORPH_ELLIPSE, {grow, grow}));
     const int reach = rings.start[static_cast<std::size_t>(std::min(levels, end + static_cast<int>(std::ceil(scale))))];
     for (int k = 0; k < reach; ++k) {
       const cv::Point p = rings.order[static_cast<std::size_t>(k)];
-      if (core.at<unsigned char>(p)) out.at<unsigned char>(p) = 255;
+      if (core.at<unsigned char>(at(p))) out.at<unsigned char>(p) = 255;
     }
     ++found;
   }
