@@ -4,6 +4,7 @@ add_library(rootdem_analysis STATIC
   architecture_rsml.cpp
   box_count.cpp
   box_dimension.cpp
+  components.cpp
   degrade.cpp
   disc_marker.cpp
   exact_fractals.cpp

@@ -1,5 +1,6 @@
 #include "analysis/analyze.hpp"
 
+#include "analysis/components.hpp"
 #include <cmath>
 #include <iomanip>
 #include <opencv2/imgproc.hpp>
@@ -163,8 +164,7 @@ Analysis analyze_loaded(const LoadedImage& loaded, const std::string& name, cons
     ao.min_root_length_px = std::max(8.0, o.spur_extra_px + 2.0 * radius);
     if (!r.removed.empty()) {
       cv::Mat labels, stats, centroids;
-      const int n = cv::connectedComponentsWithStats(r.removed == static_cast<int>(RemovalReason::seed), labels, stats,
-                                                     centroids, 8, CV_32S);
+      const int n = components_with_stats(r.removed == static_cast<int>(RemovalReason::seed), labels, stats, centroids);
       for (int i = 1; i < n; ++i) ao.seeds.emplace_back(centroids.at<double>(i, 0), centroids.at<double>(i, 1));
     }
     a.architecture = decompose_skeleton(r.skeleton, ao);

@@ -1,5 +1,6 @@
 #include "analysis/green_tissue.hpp"
 
+#include "analysis/components.hpp"
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
 
@@ -59,7 +60,7 @@ cv::Mat green_pixels(const cv::Mat& image, const GreenTissueOptions& o) {
   if (o.min_area_px <= 0) return green;
   cv::morphologyEx(green, green, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
   cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(green, labels, stats, centroids, 8, CV_32S);
+  const int n = components_with_stats(green, labels, stats, centroids);
   for (int y = 0; y < green.rows; ++y) {
     const int* l = labels.ptr<int>(y);
     auto* g = green.ptr<unsigned char>(y);

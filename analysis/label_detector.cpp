@@ -1,5 +1,6 @@
 #include "analysis/label_detector.hpp"
 
+#include "analysis/components.hpp"
 #include <algorithm>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
@@ -79,7 +80,7 @@ std::vector<bool> writing_marks(const std::vector<cv::Rect>& boxes, double max_l
 
 cv::Mat find_handwriting(const cv::Mat& mask, double max_letter_height_px, int min_letters, int* lines_found) {
   cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(mask != 0, labels, stats, centroids, 8, CV_32S);
+  const int n = components_with_stats(mask != 0, labels, stats, centroids);
   std::vector<cv::Rect> boxes;
   for (int i = 1; i < n; ++i)
     boxes.emplace_back(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP), stats.at<int>(i, cv::CC_STAT_WIDTH),

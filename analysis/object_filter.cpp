@@ -1,5 +1,6 @@
 #include "analysis/object_filter.hpp"
 
+#include "analysis/components.hpp"
 #include "analysis/label_detector.hpp"
 
 #include <algorithm>
@@ -25,7 +26,7 @@ ObjectFilterResult filter_root_objects(const cv::Mat& input, const ObjectFilterO
       cv::drawContours(mask, contours, static_cast<int>(i), cv::Scalar(255), cv::FILLED);
 
   cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  const int n = components_with_stats(mask, labels, stats, centroids);
   std::vector<double> perimeter(static_cast<std::size_t>(n), 0.0), enclosed(static_cast<std::size_t>(n), 0.0);
   for (std::size_t i = 0; i < contours.size(); ++i) {
     if (hierarchy[i][3] >= 0) continue;

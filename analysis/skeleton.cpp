@@ -1,5 +1,6 @@
 #include "analysis/skeleton.hpp"
 
+#include "analysis/components.hpp"
 #include "analysis/skeleton_metrics.hpp"
 #include "analysis/thinning_tiles.hpp"
 
@@ -39,7 +40,7 @@ cv::Mat thin(const cv::Mat& mask, ThinningMethod method, const cv::Mat& distance
   CV_Assert(mask.type() == CV_8UC1);
   cv::Mat out = cv::Mat::zeros(mask.size(), CV_8UC1);
   cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(mask != 0, labels, stats, centroids, 8, CV_32S);
+  const int n = components_with_stats(mask != 0, labels, stats, centroids);
   if (n <= 1) return out;
   const cv::Mat distance = distance_in.empty() ? distance_to_background(mask) : distance_in;
   const int type = method == ThinningMethod::guo_hall ? cv::ximgproc::THINNING_GUOHALL : cv::ximgproc::THINNING_ZHANGSUEN;

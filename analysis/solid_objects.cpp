@@ -1,5 +1,6 @@
 #include "analysis/solid_objects.hpp"
 
+#include "analysis/components.hpp"
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
 
@@ -28,7 +29,7 @@ int quantile_u8(const cv::Mat& grey, double q) {
 
 void search(const cv::Mat& binary, bool bright, const DiscMarkerOptions& d, const LabelOptions& l, SolidObjects& out) {
   cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(binary, labels, stats, centroids, 8, CV_32S);
+  const int n = components_with_stats(binary, labels, stats, centroids);
   const double min_side = std::min(d.min_diameter_px / 2, l.min_side_px / 2);
   const double max_side = std::max(1.1 * d.max_diameter_fraction * std::min(binary.cols, binary.rows),
                                    l.max_side_fraction * std::max(binary.cols, binary.rows));

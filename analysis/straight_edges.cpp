@@ -1,5 +1,6 @@
 #include "analysis/straight_edges.hpp"
 
+#include "analysis/components.hpp"
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -59,7 +60,7 @@ cv::Mat find_straight_edges(const cv::Mat& mask, const StraightEdgeOptions& o) {
 cv::Mat region_above_surface(const cv::Mat& edges, const cv::Mat& roots) {
   if (edges.empty() || cv::countNonZero(edges) == 0) return {};
   cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(edges, labels, stats, centroids, 8, CV_32S);
+  const int n = components_with_stats(edges, labels, stats, centroids);
   int best = 0;
   double best_below = 0;
   std::vector<int> best_top;

@@ -4,6 +4,7 @@ rootdem_gtest_suite(rootdem_analysis_tests SOURCE_DIR LABELS analysis LIBS rootd
   analyze_test.cpp
   box_count_test.cpp
   box_dimension_test.cpp
+  components_test.cpp
   centreline.cpp
   degrade_test.cpp
   image_io_test.cpp
