@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 namespace rootdem::analysis {
 
@@ -149,11 +150,18 @@ cv::Mat grey_substrate(const cv::Mat& feature, double max_root_width_px) {
   const int close = 2 * static_cast<int>(std::lround(root_width)) + 1;
   cv::morphologyEx(same, same, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {close, close}), {-1, -1}, 1,
                    cv::BORDER_REPLICATE);
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(same, labels, stats, centroids, 4, CV_32S);
+  // Only the areas are needed: OpenCV 4.6's 4-connected labelling takes five times longer with
+  // its statistics than without, so the areas are counted here.
+  cv::Mat labels;
+  const int n = cv::connectedComponents(same, labels, 4, CV_32S);
+  std::vector<int> area(static_cast<std::size_t>(n), 0);
+  for (int y = 0; y < labels.rows; ++y) {
+    const int* l = labels.ptr<int>(y);
+    for (int x = 0; x < labels.cols; ++x) ++area[static_cast<std::size_t>(l[x])];
+  }
   int best = 0;
   for (int i = 1; i < n; ++i)
-    if (best == 0 || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) best = i;
+    if (best == 0 || area[static_cast<std::size_t>(i)] > area[static_cast<std::size_t>(best)]) best = i;
   if (best == 0) return everything;
   cv::Mat mask = labels == best;
   // Roots, seeds, labels and specks lying on the substrate are on it.
