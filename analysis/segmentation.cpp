@@ -1,15 +1,15 @@
 #include "analysis/segmentation.hpp"
 
 #include <algorithm>
-#include <vector>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "analysis/solid_objects.hpp"
 #include "analysis/green_tissue.hpp"
 #include "analysis/illumination.hpp"
 #include "analysis/label_detector.hpp"
-#include "analysis/mask_holes.hpp"
 #include "analysis/line_filter.hpp"
+#include "analysis/mask_holes.hpp"
 #include "analysis/object_filter.hpp"
 #include "analysis/photo_feature.hpp"
 #include "analysis/polarity.hpp"
@@ -248,7 +248,6 @@ Segmentation segment_roots(const cv::Mat& image, const SegmentationOptions& opti
   ObjectFilterResult objects = filter_root_objects(mask, filter, edges);
   merge_removed(s.removed, objects.reasons);
   s.mask = objects.mask;
-
   s.objects_kept = objects.kept;
   s.objects_removed_small = objects.removed_small;
   s.objects_removed_shape = objects.removed_shape;
