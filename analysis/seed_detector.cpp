@@ -1,7 +1,5 @@
 #include "analysis/seed_detector.hpp"
 
-#include "analysis/skeleton_metrics.hpp"
-
 #include <algorithm>
 #include <climits>
 #include <opencv2/imgproc.hpp>
@@ -30,7 +28,6 @@ double typical_root_radius(const cv::Mat& distance_in) {
   std::nth_element(ridge.begin(), mid, ridge.end());
   return *mid;
 }
-
 
 cv::Mat find_seeds(const cv::Mat& mask, const cv::Mat& distance, double typical_radius_px, const SeedOptions& o,
                    int* count) {
