@@ -224,18 +224,16 @@ Segmentation segment_roots(const cv::Mat& image, const SegmentationOptions& opti
       // Seeds and stems are thick, and the line filter sees their rims: holes whose inside looks
       // like the roots (up to a large seed's area) are filled first, once for both.
       const double max_hole_area_px = 25.0 * o.max_root_width_px * o.max_root_width_px;
-      const cv::Mat solid = fill_solid_holes(mask, for_background, max_hole_area_px);
-      const cv::Mat solid_distance = solid.data == mask.data ? distance : distance_to_background(solid);
-      cv::Mat seeds;
-      if (nr.seeds) {
-        seeds = find_seeds(solid, solid_distance, s.typical_root_radius_px);
-        remove(seeds, RemovalReason::seed);
-      }
-      // Stems after the seeds, whose pixels they leave out (the distance map still counts them,
-      // which matters only next to a seed, where crowns have no stems).
-      if (nr.stems)
-        remove(find_cut_stems(seeds.empty() ? solid : solid & ~seeds, solid_distance, s.typical_root_radius_px),
-               RemovalReason::stem);
+      const cv::Mat filled = fill_solid_holes(mask, for_background, max_hole_area_px);
+      const cv::Mat filled_distance = filled.data == mask.data ? distance : distance_to_background(filled);
+      const cv::Mat seeds = nr.seeds ? find_seeds(filled, filled_distance, s.typical_root_radius_px) : cv::Mat();
+      // Stems are looked for without the seeds' pixels (the distance map still counts them, which
+      // matters only next to a seed, where crowns have no stems), before anything is removed.
+      const cv::Mat stems =
+          nr.stems ? find_cut_stems(seeds.empty() ? filled : filled & ~seeds, filled_distance, s.typical_root_radius_px)
+                   : cv::Mat();
+      remove(seeds, RemovalReason::seed);
+      remove(stems, RemovalReason::stem);
     }
   }
 

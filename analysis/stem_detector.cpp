@@ -10,7 +10,7 @@ namespace rootdem::analysis {
 
 namespace {
 
-// Within this many pixels of the image's edge an object touches the border (object_filter.cpp's band).
+// Within this many pixels of the image's edge a pixel touches the border (object_filter.cpp's band).
 constexpr int kBorderPx = 3;
 
 // An object's pixels in rings of equal geodesic (8-connected, unit step) distance from a start
@@ -21,9 +21,9 @@ struct Rings {
   int count() const { return static_cast<int>(start.size()) - 1; }
 };
 
-Rings rings_from(const cv::Mat& labels, int label, cv::Point seed) {
+// `seen` (CV_8UC1, the labels' size) must be zero on entry and is zero again on return.
+Rings rings_from(const cv::Mat& labels, int label, cv::Point seed, cv::Mat& seen) {
   Rings r;
-  cv::Mat seen = cv::Mat::zeros(labels.size(), CV_8UC1);
   r.order.push_back(seed);
   seen.at<unsigned char>(seed) = 1;
   r.start.push_back(0);
@@ -45,6 +45,7 @@ Rings rings_from(const cv::Mat& labels, int label, cv::Point seed) {
     ring_begin = ring_end;
   }
   // The loop pushed one boundary past the last ring: start has count() + 1 entries.
+  for (const cv::Point& p : r.order) seen.at<unsigned char>(p) = 0;
   return r;
 }
 
@@ -53,15 +54,17 @@ Rings rings_from(const cv::Mat& labels, int label, cv::Point seed) {
 struct Object {
   cv::Rect box;
   cv::Point top;
+  int border_px = 0;  // pixels within kBorderPx of the image's edge
 };
 
 Object flood_object(const cv::Mat& mask, const cv::Mat& distance, cv::Mat& ids, int id, cv::Point seed) {
   std::vector<cv::Point> queue{seed};
   ids.at<int>(seed) = id;
-  int x0 = seed.x, x1 = seed.x, y0 = seed.y, y1 = seed.y;
+  int x0 = seed.x, x1 = seed.x, y0 = seed.y, y1 = seed.y, border = 0;
   cv::Point top = seed;
   for (std::size_t k = 0; k < queue.size(); ++k) {
     const cv::Point p = queue[k];
+    border += p.x < kBorderPx || p.y < kBorderPx || p.x >= mask.cols - kBorderPx || p.y >= mask.rows - kBorderPx;
     x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
     if (p.y < top.y || (p.y == top.y && distance.at<float>(p) > distance.at<float>(top))) top = p;
     for (int dy = -1; dy <= 1; ++dy)
@@ -73,7 +76,7 @@ Object flood_object(const cv::Mat& mask, const cv::Mat& distance, cv::Mat& ids, 
         queue.push_back(q);
       }
   }
-  return {cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1), top};
+  return {cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1), top, border};
 }
 
 }  // namespace
@@ -93,18 +96,18 @@ cv::Mat find_cut_stems(const cv::Mat& mask, const cv::Mat& distance, double typi
   std::vector<cv::Point> thick_pixels;
   cv::findNonZero((distance >= thick_enough) & mask, thick_pixels);
   cv::Mat labels = cv::Mat::zeros(mask.size(), CV_32S);
+  cv::Mat seen = cv::Mat::zeros(mask.size(), CV_8UC1);
   int i = 0;
   for (const cv::Point& seed : thick_pixels) {
     if (labels.at<int>(seed)) continue;
     const Object object = flood_object(mask, distance, labels, ++i, seed);
     const cv::Rect& box = object.box;
-    // A crown lies on the substrate; what touches the image's border is a frame, a tray's bar or
-    // a scan's edge (the object filter's border rule), or a crown the photo cuts (use --roi).
-    if (box.x < kBorderPx || box.y < kBorderPx || box.x + box.width > mask.cols - kBorderPx ||
-        box.y + box.height > mask.rows - kBorderPx)
-      continue;
+    // What runs along the image's border is a frame, a tray's bar or a scan's edge (the object
+    // filter's border rule: contact along more than half the long side), and a "stem" that runs
+    // off the image's top may be anything; a root reaching the edge does not disqualify a crown.
     const cv::Point top = object.top;
-    const Rings rings = rings_from(labels, i, top);
+    if (object.border_px > 0.5 * std::max(box.width, box.height) || top.y < kBorderPx) continue;
+    const Rings rings = rings_from(labels, i, top, seen);
     const int levels = rings.count();
     std::vector<float> radius(static_cast<std::size_t>(levels), 0.0f);
     for (int g = 0; g < levels; ++g)

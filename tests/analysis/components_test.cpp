@@ -12,11 +12,11 @@ namespace rootdem::analysis {
 namespace {
 
 cv::Mat roots_and_specks(int seed) {
-  cv::Mat m = cv::Mat::zeros(700, 900, CV_8UC1);
+  cv::Mat m = cv::Mat::zeros(701, 903, CV_8UC1);  // odd sides: the block algorithms' last row and column
   cv::RNG rng(static_cast<std::uint64_t>(seed));
   for (int i = 0; i < 30; ++i)
-    cv::line(m, {rng.uniform(0, 900), rng.uniform(0, 700)}, {rng.uniform(0, 900), rng.uniform(0, 700)}, 255, rng.uniform(1, 9));
-  for (int i = 0; i < 4000; ++i) m.at<unsigned char>(rng.uniform(0, 700), rng.uniform(0, 900)) = 255;
+    cv::line(m, {rng.uniform(0, 903), rng.uniform(0, 701)}, {rng.uniform(0, 903), rng.uniform(0, 701)}, 255, rng.uniform(1, 9));
+  for (int i = 0; i < 4000; ++i) m.at<unsigned char>(rng.uniform(0, 701), rng.uniform(0, 903)) = 255;
   return m;
 }
 

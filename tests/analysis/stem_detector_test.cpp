@@ -1,6 +1,7 @@
 // Cut stems on root crowns, found by shape alone: a thick even ribbon from the top of the object
-// to where the crown begins. Masks drawn here; each stem case has a case without a stem (or with
-// the stem too thin, or leading nowhere) that must find none.
+// to where the crown begins. Masks drawn here; the controls must find none: a stem as thin as a
+// main root, a thick root with no crown, a seedling's thicker primary root, a knob too short for a
+// stem, the thick crown of the second case without its stem, and a stem running off the image.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
@@ -73,13 +74,17 @@ TEST(CutStem, StemIntoAThickerRootMassIsFound) {
   const Found f = find(m);
   EXPECT_EQ(f.count, 1);
   EXPECT_GT(cv::countNonZero(f.stem(cv::Rect(0, 40, kSize.width, 150))), 0.85 * 22 * 150);
+  // Control: the same mass and roots without the stem.
+  cv::Mat mass = cv::Mat::zeros(kSize, CV_8UC1);
+  cv::ellipse(mass, cv::Point(250, 330), cv::Size(70, 110), 0, 0, 360, 255, cv::FILLED);
+  draw_roots(mass, {250, 420}, 3);
+  EXPECT_EQ(find(mass).count, 0);
   EXPECT_EQ(cv::countNonZero(f.stem(cv::Rect(0, 260, kSize.width, kSize.height - 260))), 0) << "the mass is kept";
 }
 
 TEST(CutStem, NoneWithoutAThickRibbonAtTheTop) {
-  // Controls: the same crown with a stem no thicker than a main root, a thick root on its own
-  // (no crown below it), a seedling's primary root twice as thick as its laterals, and the crown
-  // of the first test touching the image's border.
+  // The same crown with a stem no thicker than a main root, a thick root on its own (no crown
+  // below it), a seedling's primary root twice as thick as its laterals.
   cv::Mat thin_stem = cv::Mat::zeros(kSize, CV_8UC1);
   cv::line(thin_stem, {250, 60}, {250, 230}, 255, 7);
   draw_roots(thin_stem, {250, 230}, 3);
@@ -96,11 +101,25 @@ TEST(CutStem, NoneWithoutAThickRibbonAtTheTop) {
   for (int y = 100; y < 500; y += 40) cv::line(seedling, {253, y}, {(y / 40) % 2 ? 380 : 120, y + 60}, 255, 3);
   EXPECT_EQ(find(seedling).count, 0);
 
+  // A thick knob on the crown, two of its widths long: a seed's shape, not a stem's.
+  cv::Mat knob = cv::Mat::zeros(kSize, CV_8UC1);
+  cv::line(knob, {250, 186}, {250, 230}, 255, 24);
+  draw_roots(knob, {250, 230}, 3);
+  EXPECT_EQ(find(knob).count, 0);
+
   // A crown whose stem runs off the image's top: a frame's bar looks the same.
   cv::Mat cut_off = cv::Mat::zeros(kSize, CV_8UC1);
   cv::line(cut_off, {250, 0}, {250, 230}, 255, 24);
   draw_roots(cut_off, {250, 230}, 3);
   EXPECT_EQ(find(cut_off).count, 0);
+}
+
+TEST(CutStem, FoundWhenARootOfTheCrownReachesTheImagesEdge) {
+  cv::Mat m = cv::Mat::zeros(kSize, CV_8UC1);
+  cv::line(m, {250, 60}, {250, 230}, 255, 24);
+  draw_roots(m, {250, 230}, 3);
+  cv::line(m, {250, 230}, {kSize.width - 1, 300}, 255, 3);  // one root runs off the right edge
+  EXPECT_EQ(find(m).count, 1);
 }
 
 }  // namespace

@@ -14,13 +14,14 @@
 namespace rootdem::analysis {
 namespace {
 
-// Wandering thick and thin strokes, some touching the image border, as one or more components.
-cv::Mat strokes(int seed) {
-  cv::Mat m = cv::Mat::zeros(600, 800, CV_8UC1);
+// Wandering thick and thin strokes, some touching the image border, as one or more components,
+// at most `widest` px wide.
+cv::Mat strokes(int seed, int widest = 13) {
+  cv::Mat m = cv::Mat::zeros(601, 803, CV_8UC1);
   cv::RNG rng(static_cast<std::uint64_t>(seed));
   for (int i = 0; i < 12; ++i) {
-    cv::Point p(rng.uniform(0, 800), rng.uniform(0, 600));
-    const int width = rng.uniform(1, 14);
+    cv::Point p(rng.uniform(0, 803), rng.uniform(0, 601));
+    const int width = rng.uniform(1, widest + 1);
     for (int k = 0; k < 30; ++k) {
       const cv::Point q = p + cv::Point(rng.uniform(-30, 31), rng.uniform(-30, 31));
       cv::line(m, p, q, 255, width);
@@ -100,8 +101,8 @@ TEST(ThinningTiles, EveryPixelIsWrittenByOneTileAndReadWithItsHalo) {
 
 TEST(ThinningTiles, EqualWholeImageThinningAndNeedTheirHalos) {
   int halo_less_mismatches = 0;
-  for (int seed : {1, 2, 3}) {
-    const cv::Mat mask = strokes(seed);
+  for (int seed : {1, 2, 3, 4}) {
+    const cv::Mat mask = seed == 4 ? strokes(seed, 40) : strokes(seed);  // 4: strokes thicker than the radius search
     const Planned p = plan(mask);
     cv::Mat tiled = cv::Mat::zeros(mask.size(), CV_8UC1);
     thin_tiles(p.labels, p.tiles, cv::ximgproc::THINNING_ZHANGSUEN, tiled);
@@ -116,21 +117,29 @@ TEST(ThinningTiles, EqualWholeImageThinningAndNeedTheirHalos) {
   EXPECT_GT(halo_less_mismatches, 0) << "control: tiles without halos must cut the skeleton";
 }
 
-// The tiles visit fewer pixels than 32 px squares with the same halos would (what the planner is
-// for); the squares are the bound, not a tuned figure.
+// The tiles visit fewer pixels than the planner before them did: 32 px squares of each large
+// component's box, each with its cell's halo, clipped to the box (what the shrinking and merging
+// are for).
 TEST(ThinningTiles, VisitFewerPixelsThanSquareTiles) {
   const cv::Mat mask = strokes(4);
   const Planned p = plan(mask);
   std::int64_t visited = 0;
   for (const ThinningTile& t : p.tiles) visited += t.context.area();
   std::int64_t squares = 0;
-  for (int y = 0; y < mask.rows; y += 32)
-    for (int x = 0; x < mask.cols; x += 32) {
-      const cv::Rect cell = cv::Rect(x, y, 32, 32) & cv::Rect(0, 0, mask.cols, mask.rows);
-      if (cv::countNonZero(mask(cell)) == 0) continue;
-      const int h = halo_px(p.distance, cell);
-      squares += (cv::Rect(cell.x - h, cell.y - h, cell.width + 2 * h, cell.height + 2 * h) & cv::Rect(0, 0, mask.cols, mask.rows)).area();
+  for (int label = 1; label < p.stats.rows; ++label) {
+    const cv::Rect box = component_box(p, label);
+    if (box.width <= 64 && box.height <= 64) {
+      squares += box.area();
+      continue;
     }
+    for (int y = box.y; y < box.y + box.height; y += 32)
+      for (int x = box.x; x < box.x + box.width; x += 32) {
+        const cv::Rect cell = cv::Rect(x, y, 32, 32) & box;
+        if (cv::countNonZero(p.labels(cell) == label) == 0) continue;
+        const int h = halo_px(p.distance, cell);
+        squares += (cv::Rect(cell.x - h, cell.y - h, cell.width + 2 * h, cell.height + 2 * h) & box).area();
+      }
+  }
   EXPECT_LT(visited, squares);
 }
 
