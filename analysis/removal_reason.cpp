@@ -46,6 +46,7 @@ cv::Scalar overlay_colour(RemovalReason r) {
 
 void mark_removed(cv::Mat& reasons, const cv::Mat& pixels, RemovalReason why) {
   CV_Assert(reasons.type() == CV_8UC1 && pixels.type() == CV_8UC1 && pixels.size() == reasons.size());
+  if (cv::countNonZero(pixels) == 0) return;  // most detectors find nothing: no pass over the image
   const auto code = static_cast<unsigned char>(why);
   for (int y = 0; y < reasons.rows; ++y) {
     const auto* p = pixels.ptr<unsigned char>(y);

@@ -141,14 +141,8 @@ Segmentation segment_roots(const cv::Mat& image, const SegmentationOptions& opti
   // Discs and labels on the substrate; off it they are frame (the bars of a tray, the strip that
   // holds the paper), whatever their shape. Every disc found still gives the scale.
   s.discs = solid.discs;
-  // (Two passes over the image each, so only when there is something of the kind.)
-  auto any_of_kind = [&](bool discs) {
-    return std::any_of(solid.objects.begin(), solid.objects.end(), [&](const SolidObject& x) { return x.disc == discs; });
-  };
-  if (nr.discs && any_of_kind(true))
-    mark_removed(s.removed, solid_region_within(solid, true, substrate, image.size()), RemovalReason::disc_marker);
-  if (nr.labels && any_of_kind(false))
-    mark_removed(s.removed, solid_region_within(solid, false, substrate, image.size()), RemovalReason::label);
+  if (nr.discs) mark_removed(s.removed, solid_region_within(solid, true, substrate, image.size()), RemovalReason::disc_marker);
+  if (nr.labels) mark_removed(s.removed, solid_region_within(solid, false, substrate, image.size()), RemovalReason::label);
   cv::Mat plain;
   for_background.convertTo(plain, CV_32F);
   Thresholded t;
