@@ -30,6 +30,16 @@ void draw_roots(cv::Mat& m, cv::Point crown, int width) {
   }
 }
 
+const cv::Point kCrown(250, 230);
+
+// A stem `width` px thick from `cut` down to the crown, and thin roots fanning out below it.
+cv::Mat crown_with_stem(cv::Point cut, int width) {
+  cv::Mat m = cv::Mat::zeros(kSize, CV_8UC1);
+  cv::line(m, cut, kCrown, 255, width);
+  draw_roots(m, kCrown, 3);
+  return m;
+}
+
 struct Found {
   cv::Mat stem;
   int count = 0;
@@ -49,7 +59,7 @@ double share(const cv::Mat& part, const cv::Mat& of) {
 TEST(CutStem, ThickRibbonAboveACrownIsFoundAndTheRootsKept) {
   for (double tilt : {0.0, 0.5, 1.0}) {  // upright, leaning, diagonal (rad from vertical, times 0.75)
     cv::Mat stem = cv::Mat::zeros(kSize, CV_8UC1), roots = stem.clone();
-    const cv::Point crown(250, 230);
+    const cv::Point crown = kCrown;
     const cv::Point cut = crown + cv::Point(cvRound(170 * std::sin(0.75 * tilt)), -cvRound(170 * std::cos(0.75 * tilt)));
     cv::line(stem, cut, crown, 255, 24);
     draw_roots(roots, crown, 3);
@@ -74,21 +84,18 @@ TEST(CutStem, StemIntoAThickerRootMassIsFound) {
   const Found f = find(m);
   EXPECT_EQ(f.count, 1);
   EXPECT_GT(cv::countNonZero(f.stem(cv::Rect(0, 40, kSize.width, 150))), 0.85 * 22 * 150);
+  EXPECT_EQ(cv::countNonZero(f.stem(cv::Rect(0, 260, kSize.width, kSize.height - 260))), 0) << "the mass is kept";
   // Control: the same mass and roots without the stem.
   cv::Mat mass = cv::Mat::zeros(kSize, CV_8UC1);
   cv::ellipse(mass, cv::Point(250, 330), cv::Size(70, 110), 0, 0, 360, 255, cv::FILLED);
   draw_roots(mass, {250, 420}, 3);
   EXPECT_EQ(find(mass).count, 0);
-  EXPECT_EQ(cv::countNonZero(f.stem(cv::Rect(0, 260, kSize.width, kSize.height - 260))), 0) << "the mass is kept";
 }
 
 TEST(CutStem, NoneWithoutAThickRibbonAtTheTop) {
   // The same crown with a stem no thicker than a main root, a thick root on its own (no crown
   // below it), a seedling's primary root twice as thick as its laterals.
-  cv::Mat thin_stem = cv::Mat::zeros(kSize, CV_8UC1);
-  cv::line(thin_stem, {250, 60}, {250, 230}, 255, 7);
-  draw_roots(thin_stem, {250, 230}, 3);
-  EXPECT_EQ(find(thin_stem).count, 0);
+  EXPECT_EQ(find(crown_with_stem({250, 60}, 7)).count, 0);
 
   cv::Mat lone = cv::Mat::zeros(kSize, CV_8UC1);
   cv::line(lone, {250, 60}, {250, 450}, 255, 24);
@@ -102,23 +109,15 @@ TEST(CutStem, NoneWithoutAThickRibbonAtTheTop) {
   EXPECT_EQ(find(seedling).count, 0);
 
   // A thick knob on the crown, two of its widths long: a seed's shape, not a stem's.
-  cv::Mat knob = cv::Mat::zeros(kSize, CV_8UC1);
-  cv::line(knob, {250, 186}, {250, 230}, 255, 24);
-  draw_roots(knob, {250, 230}, 3);
-  EXPECT_EQ(find(knob).count, 0);
+  EXPECT_EQ(find(crown_with_stem({250, 186}, 24)).count, 0);
 
   // A crown whose stem runs off the image's top: a frame's bar looks the same.
-  cv::Mat cut_off = cv::Mat::zeros(kSize, CV_8UC1);
-  cv::line(cut_off, {250, 0}, {250, 230}, 255, 24);
-  draw_roots(cut_off, {250, 230}, 3);
-  EXPECT_EQ(find(cut_off).count, 0);
+  EXPECT_EQ(find(crown_with_stem({250, 0}, 24)).count, 0);
 }
 
 TEST(CutStem, FoundWhenARootOfTheCrownReachesTheImagesEdge) {
-  cv::Mat m = cv::Mat::zeros(kSize, CV_8UC1);
-  cv::line(m, {250, 60}, {250, 230}, 255, 24);
-  draw_roots(m, {250, 230}, 3);
-  cv::line(m, {250, 230}, {kSize.width - 1, 300}, 255, 3);  // one root runs off the right edge
+  cv::Mat m = crown_with_stem({250, 60}, 24);
+  cv::line(m, kCrown, {kSize.width - 1, 300}, 255, 3);  // one root runs off the right edge
   EXPECT_EQ(find(m).count, 1);
 }
 

@@ -58,44 +58,61 @@ cv::Rect component_box(const Planned& p, int label) {
           p.stats.at<int>(label, cv::CC_STAT_WIDTH), p.stats.at<int>(label, cv::CC_STAT_HEIGHT)};
 }
 
+struct Coverage {
+  int unwritten = 0, written_twice = 0, short_halo = 0;
+};
+
+// How `tiles` cover the mask: component pixels no tile writes or two tiles write, and written
+// pixels read without their own 32 px grid cell's halo around them (within the component's box).
+Coverage coverage(const cv::Mat& mask, const Planned& p, const std::vector<ThinningTile>& tiles) {
+  Coverage c;
+  cv::Mat writers = cv::Mat::zeros(mask.size(), CV_32S);
+  std::map<std::tuple<int, int, int>, int> cell_halo;  // (label, cell x, cell y) -> halo
+  for (const ThinningTile& t : tiles) {
+    const cv::Rect box = component_box(p, t.label);
+    const bool one_tile = box.width <= 64 && box.height <= 64;
+    for (int y = t.interior.y; y < t.interior.y + t.interior.height; ++y)
+      for (int x = t.interior.x; x < t.interior.x + t.interior.width; ++x) {
+        if (p.labels.at<int>(y, x) != t.label) continue;
+        ++writers.at<int>(y, x);
+        if (one_tile) {
+          c.short_halo += t.context != box;
+          continue;
+        }
+        const int cx = (x - box.x) / 32, cy = (y - box.y) / 32;
+        auto [it, fresh] = cell_halo.try_emplace({t.label, cx, cy}, 0);
+        if (fresh) it->second = halo_px(p.distance, cv::Rect(box.x + 32 * cx, box.y + 32 * cy, 32, 32) & box);
+        const int h = it->second;
+        const cv::Rect needed = cv::Rect(x - h, y - h, 2 * h + 1, 2 * h + 1) & box;
+        c.short_halo += (t.context & needed) != needed;
+      }
+  }
+  for (int y = 0; y < mask.rows; ++y)
+    for (int x = 0; x < mask.cols; ++x) {
+      if (!mask.at<unsigned char>(y, x)) continue;
+      c.unwritten += writers.at<int>(y, x) == 0;
+      c.written_twice += writers.at<int>(y, x) > 1;
+    }
+  return c;
+}
+
 TEST(ThinningTiles, EveryPixelIsWrittenByOneTileAndReadWithItsHalo) {
   for (int seed : {1, 2, 3}) {
     const cv::Mat mask = strokes(seed);
     const Planned p = plan(mask);
-    cv::Mat writers = cv::Mat::zeros(mask.size(), CV_32S);
-    std::map<std::tuple<int, int, int>, int> cell_halo;  // (label, cell x, cell y) -> halo
-    int short_halo = 0;
-    for (const ThinningTile& t : p.tiles) {
-      ASSERT_TRUE((t.context & t.interior) == t.interior) << "a tile reads its whole interior";
-      const cv::Rect box = component_box(p, t.label);
-      const bool one_tile = box.width <= 64 && box.height <= 64;
-      for (int y = t.interior.y; y < t.interior.y + t.interior.height; ++y)
-        for (int x = t.interior.x; x < t.interior.x + t.interior.width; ++x) {
-          if (p.labels.at<int>(y, x) != t.label) continue;
-          ++writers.at<int>(y, x);
-          if (one_tile) {
-            short_halo += t.context != box;
-            continue;
-          }
-          // The pixel must be read with its own 32 px grid cell's halo around it (within the box).
-          const int cx = (x - box.x) / 32, cy = (y - box.y) / 32;
-          auto [it, fresh] = cell_halo.try_emplace({t.label, cx, cy}, 0);
-          if (fresh) it->second = halo_px(p.distance, cv::Rect(box.x + 32 * cx, box.y + 32 * cy, 32, 32) & box);
-          const int h = it->second;
-          const cv::Rect needed = cv::Rect(x - h, y - h, 2 * h + 1, 2 * h + 1) & box;
-          short_halo += (t.context & needed) != needed;
-        }
-    }
-    EXPECT_EQ(short_halo, 0) << "seed " << seed;
-    int unwritten = 0, twice = 0;
-    for (int y = 0; y < mask.rows; ++y)
-      for (int x = 0; x < mask.cols; ++x) {
-        if (!mask.at<unsigned char>(y, x)) continue;
-        unwritten += writers.at<int>(y, x) == 0;
-        twice += writers.at<int>(y, x) > 1;
-      }
-    EXPECT_EQ(unwritten, 0) << "seed " << seed;
-    EXPECT_EQ(twice, 0) << "seed " << seed;
+    for (const ThinningTile& t : p.tiles) ASSERT_TRUE((t.context & t.interior) == t.interior) << "a tile reads its interior";
+    const Coverage c = coverage(mask, p, p.tiles);
+    EXPECT_EQ(c.unwritten, 0) << "seed " << seed;
+    EXPECT_EQ(c.written_twice, 0) << "seed " << seed;
+    EXPECT_EQ(c.short_halo, 0) << "seed " << seed;
+    // Controls: every context one pixel short at its top (where the box allows), and one tile
+    // written twice, are both seen.
+    std::vector<ThinningTile> short_top = p.tiles, doubled = p.tiles;
+    for (ThinningTile& t : short_top)
+      if (t.context.y < t.interior.y) t.context = cv::Rect(t.context.x, t.context.y + 1, t.context.width, t.context.height - 1);
+    EXPECT_GT(coverage(mask, p, short_top).short_halo, 0) << "seed " << seed;
+    doubled.push_back(doubled.front());
+    EXPECT_GT(coverage(mask, p, doubled).written_twice, 0) << "seed " << seed;
   }
 }
 
