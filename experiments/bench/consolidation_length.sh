@@ -11,19 +11,13 @@ cd "$(dirname "$0")/../.."
 seeds=${1:-8}
 durations=${2:-"0.4 0.6 1.0"}
 jobs=${3:-2}
-rootdem=${ROOTDEM:-build/release/app/rootdem}
-[[ -x $rootdem ]] || scripts/build.sh release
-work=${CONSOLIDATION_WORK:-$(mktemp -d)}
-mkdir -p "$work"
-echo "load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
+source experiments/lib/bench_grid.sh
+bench_grid_start CONSOLIDATION_WORK
 for s in $(seq 1 "$seeds"); do for d in $durations; do echo "$s $d"; done; done |
   xargs -P "$jobs" -n 2 sh -c '[ -s "$1/bed_s$3_d$4.json" ] || "$2" bench --scene experiments/scenes/paper_uniform.toml \
     --set scene.seed=$3 --set consolidation.duration_s=$4 --threads 1 --steps 1 --bed-cache "$1/beds" -q \
     --out "$1/bed_s$3_d$4.json" > "$1/log_s$3_d$4.txt" 2>&1' _ "$work" "$rootdem" || true
-# A duration whose bed is refused (e.g. still above the box top) is a result too: say which.
-for log in "$work"/log_s*_d*.txt; do
-  if grep -q "error" "$log"; then echo "refused: $(basename "$log" .txt): $(tail -n 1 "$log")"; fi
-done
+bench_grid_refused 'log_s*_d*.txt'
 out=experiments/bench/$(date +%Y-%m-%d)_consolidation_length.csv
 python3 experiments/bench/consolidation_length.py "$work"/bed_s*_d*.json --csv "$out"
-echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)"
+bench_grid_end

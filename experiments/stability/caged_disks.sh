@@ -14,18 +14,13 @@ steps=${2:-"2.5e-5 2.25e-5 2.0e-5 1.75e-5"}
 jobs=${3:-2}
 width=${4:-50}
 count=${5:-6000}
-rootdem=${ROOTDEM:-build/release/app/rootdem}
-[[ -x $rootdem ]] || scripts/build.sh release
-work=${CAGED_WORK:-$(mktemp -d)}
-mkdir -p "$work"
-echo "load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
+source experiments/lib/bench_grid.sh
+bench_grid_start CAGED_WORK
 for s in $(seq 1 "$seeds"); do for dt in $steps; do echo "$s $dt"; done; done |
   xargs -P "$jobs" -n 2 sh -c '[ -s "$1/bed_s$5_dt$6.json" ] || "$2" bench --set scene.seed=$5 --set numerics.dt_s=$6 \
     --set box.width_mm=$3 --set soil.count=$4 --set root.n0_x_mm=$(awk "BEGIN { print $3 / 2 }") --threads 1 --steps 1 \
     --bed-cache "$1/beds" -q --out "$1/bed_s$5_dt$6.json" > "$1/log_s$5_dt$6.txt" 2>&1' _ "$work" "$rootdem" "$width" "$count" || true
-for log in "$work"/log_s*_dt*.txt; do
-  if grep -q "error" "$log"; then echo "refused: $(basename "$log" .txt): $(tail -n 1 "$log")"; fi
-done
+bench_grid_refused 'log_s*_dt*.txt'
 out=experiments/stability/$(date +%Y-%m-%d)_caged_disks.csv
 python3 - "$out" "$work"/bed_s*_dt*.json <<'PY'
 import csv, json, sys
@@ -48,4 +43,4 @@ with open(sys.argv[1], "w", newline="") as f:
     w.writerows(rows)
 print(open(sys.argv[1]).read())
 PY
-echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)"
+bench_grid_end
