@@ -4,7 +4,12 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <climits>
 #include <omp.h>
+
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 namespace rootdem {
 
@@ -16,6 +21,52 @@ inline double carried_shear(const PairList& old, std::uint32_t i, std::uint32_t 
   for (std::uint32_t k = old.offset[i]; k < old.offset[i + 1]; ++k)
     if (old.partner[k] == j) return old.shear_N[k];
   return 0.0;
+}
+
+// The candidates of one stencil row, items [q0, q1) of the grid in its item order.
+struct CandidateRows {
+  const double* x;
+  const double* y;
+  const double* r;
+  const std::uint32_t* index;
+};
+
+// Writes to `out` the candidates of [q0, q1) that are a higher index than i and within reach
+// (centre distance below r_i + r_j + skin), in item order, and returns how many. Whether a
+// candidate is kept is a coin toss the branch predictor loses (it cost most of a rebuild), so each
+// is written and the count advanced by the test's outcome. The vector path makes the same tests
+// in the same arithmetic (no contraction: CMakeLists.txt), four candidates at a time.
+inline std::size_t keep_within_reach(std::uint32_t q0, std::uint32_t q1, const CandidateRows& c, std::uint32_t i,
+                                     double xi, double yi, double ri, double skin, std::uint32_t* out) {
+  std::size_t kept = 0;
+  std::uint32_t q = q0;
+#if defined(__AVX2__)
+  const __m256d vx = _mm256_set1_pd(xi), vy = _mm256_set1_pd(yi), vr = _mm256_set1_pd(ri), vs = _mm256_set1_pd(skin);
+  // Unsigned j > i as a signed comparison after flipping both sign bits.
+  const __m128i flip = _mm_set1_epi32(INT32_MIN);
+  const __m128i vi = _mm_xor_si128(_mm_set1_epi32(static_cast<int>(i)), flip);
+  for (; q + 4 <= q1; q += 4) {
+    const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(c.x + q), vx);
+    const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(c.y + q), vy);
+    const __m256d reach = _mm256_add_pd(_mm256_add_pd(vr, _mm256_loadu_pd(c.r + q)), vs);
+    const __m256d near = _mm256_cmp_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
+                                       _mm256_mul_pd(reach, reach), _CMP_LT_OQ);
+    const __m128i j = _mm_loadu_si128(reinterpret_cast<const __m128i*>(c.index + q));
+    const __m128i higher = _mm_cmpgt_epi32(_mm_xor_si128(j, flip), vi);
+    const int bits = _mm256_movemask_pd(near) & _mm_movemask_ps(_mm_castsi128_ps(higher));
+    for (int l = 0; l < 4; ++l) {
+      out[kept] = c.index[q + static_cast<std::uint32_t>(l)];
+      kept += static_cast<std::size_t>((bits >> l) & 1);
+    }
+  }
+#endif
+  for (; q < q1; ++q) {
+    const double dx = c.x[q] - xi, dy = c.y[q] - yi;
+    const double reach = ri + c.r[q] + skin;
+    out[kept] = c.index[q];
+    kept += static_cast<std::size_t>((c.index[q] > i) & (dx * dx + dy * dy < reach * reach));
+  }
+  return kept;
 }
 
 }  // namespace
@@ -66,16 +117,28 @@ void build_pair_list(const ParticleState& s, const ParticleProps& p, const CellG
   const double* x = s.x.data();
   const double* y = s.y.data();
   const double* r = p.radius_m.data();
+  // The candidates' positions and radii in the grid's item order, so that a stencil row (whose
+  // cells are consecutive items) is read as contiguous arrays rather than gathered element by
+  // element: the distance test then vectorises.
+  const std::size_t m = items.size();
+  std::vector<double> cx(m), cy(m), cr(m);
+  const CandidateRows rows{cx.data(), cy.data(), cr.data(), items.data()};
 
 #pragma omp parallel num_threads(std::max(1, threads))
   {
     const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
 #pragma omp single
     {
       chunk_partner.resize(nt);
       chunk_count.resize(nt);
     }  // implicit barrier: every thread sees the chunks
-    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    for (std::size_t q = m * t / nt; q < m * (t + 1) / nt; ++q) {
+      cx[q] = x[items[q]];
+      cy[q] = y[items[q]];
+      cr[q] = r[items[q]];
+    }
+#pragma omp barrier
     const std::size_t lo = n * t / nt;
     const std::size_t hi = n * (t + 1) / nt;
     auto& part = chunk_partner[t];
@@ -85,29 +148,21 @@ void build_pair_list(const ParticleState& s, const ParticleProps& p, const CellG
     count.assign(hi - lo, 0);
     for (std::size_t i = lo; i < hi; ++i) {
       const int c = cell[i];
-      const int cx = grid.cell_x(c), cy = grid.cell_y(c);
-      const int x0 = std::max(0, cx - 1), x1 = std::min(grid.nx() - 1, cx + 1);
-      const int y0 = std::max(0, cy - 1), y1 = std::min(grid.ny() - 1, cy + 1);
+      const int gx = grid.cell_x(c), gy = grid.cell_y(c);
+      const int x0 = std::max(0, gx - 1), x1 = std::min(grid.nx() - 1, gx + 1);
+      const int y0 = std::max(0, gy - 1), y1 = std::min(grid.ny() - 1, gy + 1);
       const std::size_t before = part.size();
-      // Room for every candidate, then a branch-free filter: whether a candidate is a higher index
-      // within reach is a coin toss the branch predictor loses (it cost most of a rebuild).
       std::size_t candidates = 0;
       for (int yy = y0; yy <= y1; ++yy)
         candidates += grid.start(yy * grid.nx() + x1 + 1) - grid.start(yy * grid.nx() + x0);
       part.resize(before + candidates);
       std::uint32_t* out = part.data() + before;
-      std::size_t kept = 0;
       const auto ii = static_cast<std::uint32_t>(i);
-      for (int yy = y0; yy <= y1; ++yy) {
-        // The cells of one row of the stencil are consecutive in the grid's item order.
-        for (std::uint32_t q = grid.start(yy * grid.nx() + x0); q < grid.start(yy * grid.nx() + x1 + 1); ++q) {
-          const std::uint32_t j = items[q];
-          const double dx = x[j] - x[i], dy = y[j] - y[i];
-          const double reach = r[i] + r[j] + skin_m;
-          out[kept] = j;
-          kept += static_cast<std::size_t>((j > ii) & (dx * dx + dy * dy < reach * reach));
-        }
-      }
+      const double xi = x[i], yi = y[i], ri = r[i];
+      std::size_t kept = 0;
+      for (int yy = y0; yy <= y1; ++yy)
+        kept += keep_within_reach(grid.start(yy * grid.nx() + x0), grid.start(yy * grid.nx() + x1 + 1), rows, ii,
+                                  xi, yi, ri, skin_m, out + kept);
       part.resize(before + kept);
       // Partners in increasing index order: the list's content then depends only on positions.
       std::sort(part.begin() + static_cast<std::ptrdiff_t>(before), part.end());

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
+
 #include "sim/pair_list.hpp"
 #include "sim/soil_generation.hpp"
 #include "sim/world.hpp"
@@ -34,7 +36,48 @@ PairList build(const World& w, int threads) {
   return out;
 }
 
+// Every pair i < j with centre distance below r_i + r_j + skin, by testing all pairs: the list the
+// cell search must give, whatever path (vector or scalar) tests each candidate.
+std::vector<std::vector<std::uint32_t>> all_pairs_within(const World& w, double skin) {
+  const auto& s = w.particles().state;
+  const auto& r = w.particles().props.radius_m;
+  const std::size_t n = w.soil_count();
+  std::vector<std::vector<std::uint32_t>> out(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i];
+      const double reach = r[i] + r[j] + skin;
+      if (dx * dx + dy * dy < reach * reach) out[i].push_back(static_cast<std::uint32_t>(j));
+    }
+  return out;
+}
+
+bool lists_equal(const PairList& L, const std::vector<std::vector<std::uint32_t>>& expected) {
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    const std::vector<std::uint32_t> got(L.partner.begin() + L.offset[i], L.partner.begin() + L.offset[i + 1]);
+    if (got != expected[i]) return false;
+  }
+  return true;
+}
+
 }  // namespace
+
+TEST(PairList, EveryPairWithinReachAndNoOther) {
+  // A wide skin, on a grid whose cells are sized for it (as World sizes its own): many candidates
+  // per stencil row, so the four-at-a-time test and its scalar tail both decide.
+  const World w = placed_world();
+  const double skin = 2e-3;
+  const auto& radii = w.scene().soil.radii_m;
+  CellGrid grid;
+  grid.configure(w.scene().box.width_m, w.scene().box.height_m, 2.0 * *std::max_element(radii.begin(), radii.end()) + skin);
+  grid.bin(w.particles().state.x, w.particles().state.y, w.soil_count());
+  PairList list;
+  build_pair_list(w.particles().state, w.particles().props, grid, w.soil_count(), skin, w.pairs(), list, 1);
+  ASSERT_GT(list.pairs(), 400u);
+  EXPECT_TRUE(lists_equal(list, all_pairs_within(w, skin)));
+  // Negative control: the all-pairs list for a skin 1 % narrower is a different list.
+  EXPECT_FALSE(lists_equal(list, all_pairs_within(w, 0.99 * skin)));
+}
 
 TEST(PairList, SameListForAnyGrantedThreadCount) {
   const World w = placed_world();
