@@ -155,10 +155,9 @@ void World::maybe_rebuild() {
   if (num.sort_every_rebuilds > 0 && rebuilds_ % num.sort_every_rebuilds == 0 && soil_count_ > 0)
     spatial_sort();
   grid_.bin(particles_.state.x, particles_.state.y, soil_count_);
-  PairList fresh;
-  build_pair_list(particles_.state, particles_.props, grid_, soil_count_, skin, pairs_, fresh,
+  build_pair_list(particles_.state, particles_.props, grid_, soil_count_, skin, pairs_, spare_pairs_,
                   soil_count_ >= scene_.numerics.parallel_min_elements ? max_threads_ : 1);
-  pairs_ = std::move(fresh);
+  std::swap(pairs_, spare_pairs_);
   remember_positions();
   refresh_active();
   ++rebuilds_;
