@@ -102,7 +102,11 @@ void finish_pair_list(PairList& list, std::size_t n, const ParticleProps& props,
     for (std::uint32_t q = 0; q < PairList::kRevSlots; ++q)
       list.rev_rows[i * PairList::kRevSlots + q] = q < upper ? list.rev_pair[list.rev_offset[i] + q] : zero;
   }
-  list.force.assign(PairList::kForceStride * (list.partner.size() + 1), 0.0);
+  // The kernel writes every record before any sum reads it (an awake element's pairs are all in
+  // the pass), so only the pad record need be zero: zeroing the whole buffer each rebuild cost as
+  // much as the rest of finishing the list. Grown buffers are value-initialised anyway.
+  list.force.resize(PairList::kForceStride * (list.partner.size() + 1));
+  std::fill(list.force.end() - PairList::kForceStride, list.force.end(), 0.0);
 }
 
 void build_pair_list(const ParticleState& s, const ParticleProps& p, const CellGrid& grid,
@@ -110,8 +114,8 @@ void build_pair_list(const ParticleState& s, const ParticleProps& p, const CellG
   const std::size_t n = count;
   // One chunk of elements per thread the region actually gets (OMP_THREAD_LIMIT, OMP_DYNAMIC or a
   // nested region may give fewer than asked for), concatenated in order afterwards.
-  std::vector<std::vector<std::uint32_t>> chunk_partner;
-  std::vector<std::vector<std::uint32_t>> chunk_count;
+  std::vector<std::vector<std::uint32_t>*> chunk_partner;
+  std::vector<std::vector<std::uint32_t>*> chunk_count;
   const auto& cell = grid.particle_cell();
   const auto& items = grid.items();
   const double* x = s.x.data();
@@ -141,8 +145,13 @@ void build_pair_list(const ParticleState& s, const ParticleProps& p, const CellG
 #pragma omp barrier
     const std::size_t lo = n * t / nt;
     const std::size_t hi = n * (t + 1) / nt;
-    auto& part = chunk_partner[t];
-    auto& count = chunk_count[t];
+    // Each thread's chunk lives in its own buffers, kept from one rebuild to the next: growing fresh
+    // ones page-faults, and two threads faulting at once wait on each other in the kernel.
+    static thread_local std::vector<std::uint32_t> own_partner, own_count;
+    chunk_partner[t] = &own_partner;
+    chunk_count[t] = &own_count;
+    auto& part = own_partner;
+    auto& count = own_count;
     part.clear();
     part.reserve((hi - lo) * 6);
     count.assign(hi - lo, 0);
@@ -165,7 +174,9 @@ void build_pair_list(const ParticleState& s, const ParticleProps& p, const CellG
                                   xi, yi, ri, skin_m, out + kept);
       part.resize(before + kept);
       // Partners in increasing index order: the list's content then depends only on positions.
-      std::sort(part.begin() + static_cast<std::ptrdiff_t>(before), part.end());
+      // Soon after a spatial sort the stencil's items are already in that order.
+      const auto first = part.begin() + static_cast<std::ptrdiff_t>(before);
+      if (!std::is_sorted(first, part.end())) std::sort(first, part.end());
       count[i - lo] = static_cast<std::uint32_t>(part.size() - before);
     }
   }
@@ -173,14 +184,14 @@ void build_pair_list(const ParticleState& s, const ParticleProps& p, const CellG
   list.offset.resize(n + 1);
   list.offset[0] = 0;
   std::size_t i = 0;
-  for (const auto& count : chunk_count)
-    for (auto c : count) {
+  for (const auto* count : chunk_count)
+    for (auto c : *count) {
       list.offset[i + 1] = list.offset[i] + c;
       ++i;
     }
   list.partner.clear();
   list.partner.reserve(list.offset[n]);
-  for (const auto& part : chunk_partner) list.partner.insert(list.partner.end(), part.begin(), part.end());
+  for (const auto* part : chunk_partner) list.partner.insert(list.partner.end(), part->begin(), part->end());
   list.shear_N.assign(list.partner.size(), 0.0);
 #pragma omp parallel for schedule(static) num_threads(std::max(1, threads))
   for (std::size_t a = 0; a < n; ++a)
