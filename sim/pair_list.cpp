@@ -110,12 +110,13 @@ void finish_pair_list(PairList& list, std::size_t n, const ParticleProps& props,
 }
 
 void build_pair_list(const ParticleState& s, const ParticleProps& p, const CellGrid& grid,
-                     std::size_t count, double skin_m, const PairList& old, PairList& list, int threads) {
+                     std::size_t count, double skin_m, const PairList& old, PairList& list, int threads,
+                     PairListScratch* scratch) {
   const std::size_t n = count;
+  PairListScratch local;
+  PairListScratch& w = scratch != nullptr ? *scratch : local;
   // One chunk of elements per thread the region actually gets (OMP_THREAD_LIMIT, OMP_DYNAMIC or a
   // nested region may give fewer than asked for), concatenated in order afterwards.
-  std::vector<std::vector<std::uint32_t>*> chunk_partner;
-  std::vector<std::vector<std::uint32_t>*> chunk_count;
   const auto& cell = grid.particle_cell();
   const auto& items = grid.items();
   const double* x = s.x.data();
@@ -125,8 +126,11 @@ void build_pair_list(const ParticleState& s, const ParticleProps& p, const CellG
   // cells are consecutive items) is read as contiguous arrays rather than gathered element by
   // element: the distance test then vectorises.
   const std::size_t m = items.size();
-  std::vector<double> cx(m), cy(m), cr(m);
-  const CandidateRows rows{cx.data(), cy.data(), cr.data(), items.data()};
+  w.x.resize(m);
+  w.y.resize(m);
+  w.r.resize(m);
+  const CandidateRows rows{w.x.data(), w.y.data(), w.r.data(), items.data()};
+  std::size_t team = 0;  // threads the region got: the chunks [0, team) of the scratch
 
 #pragma omp parallel num_threads(std::max(1, threads))
   {
@@ -134,24 +138,20 @@ void build_pair_list(const ParticleState& s, const ParticleProps& p, const CellG
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
 #pragma omp single
     {
-      chunk_partner.resize(nt);
-      chunk_count.resize(nt);
+      team = nt;
+      if (w.partner.size() < nt) w.partner.resize(nt);
+      if (w.count.size() < nt) w.count.resize(nt);
     }  // implicit barrier: every thread sees the chunks
     for (std::size_t q = m * t / nt; q < m * (t + 1) / nt; ++q) {
-      cx[q] = x[items[q]];
-      cy[q] = y[items[q]];
-      cr[q] = r[items[q]];
+      w.x[q] = x[items[q]];
+      w.y[q] = y[items[q]];
+      w.r[q] = r[items[q]];
     }
 #pragma omp barrier
     const std::size_t lo = n * t / nt;
     const std::size_t hi = n * (t + 1) / nt;
-    // Each thread's chunk lives in its own buffers, kept from one rebuild to the next: growing fresh
-    // ones page-faults, and two threads faulting at once wait on each other in the kernel.
-    static thread_local std::vector<std::uint32_t> own_partner, own_count;
-    chunk_partner[t] = &own_partner;
-    chunk_count[t] = &own_count;
-    auto& part = own_partner;
-    auto& count = own_count;
+    auto& part = w.partner[t];
+    auto& count = w.count[t];
     part.clear();
     part.reserve((hi - lo) * 6);
     count.assign(hi - lo, 0);
@@ -184,14 +184,14 @@ void build_pair_list(const ParticleState& s, const ParticleProps& p, const CellG
   list.offset.resize(n + 1);
   list.offset[0] = 0;
   std::size_t i = 0;
-  for (const auto* count : chunk_count)
-    for (auto c : *count) {
-      list.offset[i + 1] = list.offset[i] + c;
+  for (std::size_t c = 0; c < team; ++c)
+    for (auto k : w.count[c]) {
+      list.offset[i + 1] = list.offset[i] + k;
       ++i;
     }
   list.partner.clear();
   list.partner.reserve(list.offset[n]);
-  for (const auto* part : chunk_partner) list.partner.insert(list.partner.end(), part->begin(), part->end());
+  for (std::size_t c = 0; c < team; ++c) list.partner.insert(list.partner.end(), w.partner[c].begin(), w.partner[c].end());
   list.shear_N.assign(list.partner.size(), 0.0);
 #pragma omp parallel for schedule(static) num_threads(std::max(1, threads))
   for (std::size_t a = 0; a < n; ++a)

@@ -40,11 +40,21 @@ struct PairList {
   std::size_t elements() const { return offset.empty() ? 0 : offset.size() - 1; }
 };
 
+// Working buffers of a build, kept by the caller from one rebuild to the next: growing fresh ones
+// page-faults, and threads faulting at once wait on each other in the kernel.
+struct PairListScratch {
+  std::vector<double> x, y, r;                       // candidates in the grid's item order
+  std::vector<std::vector<std::uint32_t>> partner;   // per thread: the partners its chunk found
+  std::vector<std::vector<std::uint32_t>> count;     // per thread: partners per element of its chunk
+};
+
 // Rebuilds `list` for elements [0, count) binned in `grid`, carrying shear history from `old`
-// (which must use the same element indexing). Parallel over contiguous chunks of i, concatenated
-// in order, so the list does not depend on the thread count.
+// (which must use the same element indexing and be another object than `list`). Parallel over
+// contiguous chunks of i, concatenated in order, so the list does not depend on the thread count.
+// `scratch` may be null (the build then uses buffers of its own).
 void build_pair_list(const ParticleState& s, const ParticleProps& p, const CellGrid& grid,
-                     std::size_t count, double skin_m, const PairList& old, PairList& list, int threads);
+                     std::size_t count, double skin_m, const PairList& old, PairList& list, int threads,
+                     PairListScratch* scratch = nullptr);
 
 // Derives the lower-index, species-pair, reverse lists and force buffers from offset/partner (after
 // a build or load), the per-element parts on up to `threads` threads (the result does not depend

@@ -156,7 +156,7 @@ void World::maybe_rebuild() {
     spatial_sort();
   grid_.bin(particles_.state.x, particles_.state.y, soil_count_);
   build_pair_list(particles_.state, particles_.props, grid_, soil_count_, skin, pairs_, spare_pairs_,
-                  soil_count_ >= scene_.numerics.parallel_min_elements ? max_threads_ : 1);
+                  soil_count_ >= scene_.numerics.parallel_min_elements ? max_threads_ : 1, &rebuild_scratch_);
   std::swap(pairs_, spare_pairs_);
   remember_positions();
   refresh_active();

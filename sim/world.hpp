@@ -155,6 +155,7 @@ class World {
   // The list before the last rebuild, kept for its buffers: the next rebuild writes into them
   // instead of allocating (and page-faulting in) some 4 MB of fresh vectors.
   PairList spare_pairs_;
+  PairListScratch rebuild_scratch_;  // the search's working buffers, kept likewise
   PairKinematicRows pair_rows_;  // the pair kernel's packed kinematics (scratch, rebuilt each pass)
   WallHistory walls_;
   StepHook* hook_ = nullptr;

@@ -74,9 +74,44 @@ TEST(PairList, EveryPairWithinReachAndNoOther) {
   PairList list;
   build_pair_list(w.particles().state, w.particles().props, grid, w.soil_count(), skin, w.pairs(), list, 1);
   ASSERT_GT(list.pairs(), 400u);
+  // Both ways a candidate is tested occur: stencil rows of four candidates or more (the vector
+  // path, where the build has one) and rows whose length leaves a remainder (the scalar tail).
+  int long_rows = 0, tails = 0;
+  for (std::size_t i = 0; i < w.soil_count(); ++i) {
+    const int c = grid.particle_cell()[i], gx = grid.cell_x(c), gy = grid.cell_y(c);
+    for (int yy = std::max(0, gy - 1); yy <= std::min(grid.ny() - 1, gy + 1); ++yy) {
+      const std::uint32_t len = grid.start(yy * grid.nx() + std::min(grid.nx() - 1, gx + 1) + 1) -
+                                grid.start(yy * grid.nx() + std::max(0, gx - 1));
+      long_rows += len >= 4;
+      tails += len % 4 != 0;
+    }
+  }
+  EXPECT_GT(long_rows, 100);
+  EXPECT_GT(tails, 100);
   EXPECT_TRUE(lists_equal(list, all_pairs_within(w, skin)));
   // Negative control: the all-pairs list for a skin 1 % narrower is a different list.
   EXPECT_FALSE(lists_equal(list, all_pairs_within(w, 0.99 * skin)));
+}
+
+TEST(PairList, SameListBuiltInsideAnActiveNestedRegion) {
+  // With nesting on, the inner team's threads are made for the region and end with it: what they
+  // found must be kept where the caller can still read it (the scratch), not in the threads.
+  const World w = placed_world();
+  const PairList one = build(w, 1);
+  const int levels = omp_get_max_active_levels();
+  omp_set_max_active_levels(2);
+  PairList nested[2];
+  PairListScratch scratch[2];
+#pragma omp parallel num_threads(2)
+  {
+    const int t = omp_get_thread_num();
+    for (int again = 0; again < 3; ++again)
+      build_pair_list(w.particles().state, w.particles().props, w.grid(), w.soil_count(), 2e-3, w.pairs(), nested[t], 2,
+                      &scratch[t]);
+  }
+  omp_set_max_active_levels(levels);
+  EXPECT_TRUE(same_list(one, nested[0]));
+  EXPECT_TRUE(same_list(one, nested[1]) || omp_get_max_threads() < 2);
 }
 
 TEST(PairList, SameListForAnyGrantedThreadCount) {
