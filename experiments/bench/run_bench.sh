@@ -29,6 +29,8 @@ command -v lmp >/dev/null || { echo "run_bench: LAMMPS (lmp) not found; apt-get 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 out=experiments/bench/$(date +%Y-%m-%d)_$(nproc)cores.csv
+# A second run on the same day gets its own file: earlier measurements are kept, not overwritten.
+for n in $(seq 2 99); do [[ -e $out ]] || break; out=experiments/bench/$(date +%Y-%m-%d)_$(nproc)cores_$n.csv; done
 rows=$work/rows.csv
 echo "program,threads,measure,particle_steps_per_s,wall_s,load_1min,note" > "$rows"
 load() { cut -d' ' -f1 /proc/loadavg; }
