@@ -14,6 +14,11 @@ option(ROOTDEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 # only (preset `fuzz`). The normal builds replay the harnesses' corpus without it.
 option(ROOTDEM_FUZZ "Build the libFuzzer harnesses with clang (ASan + UBSan)" OFF)
 option(ROOTDEM_WITH_MPI "Build the MPI sweep backend when MPI is found" ON)
+# Unity builds compile a target's sources in batches of eight, one translation unit each: the
+# sanitizer build spends most of its time instrumenting the same inline functions of header-only
+# libraries (CLI11, toml++, nlohmann/json, OpenCV's Mat) once per file, and a batch does that once.
+option(ROOTDEM_UNITY_BUILD "Compile each target's sources in batches (unity build)" ON)
+set(CMAKE_UNITY_BUILD ${ROOTDEM_UNITY_BUILD})
 set(ROOTDEM_ARCH "x86-64-v3" CACHE STRING "Target ISA level passed to -march (empty: compiler default)")
 
 # Results must not depend on whether the compiler fuses a*b+c: golden-state hashes are shared by the
@@ -93,6 +98,12 @@ if(ROOTDEM_FUZZ)
 endif()
 add_subdirectory(render)
 add_subdirectory(analysis)
+# The optimised build compiles the simulator and the image analysis file by file, as their
+# benchmark figures were measured: batching lets the optimiser inline across files and so changes
+# the hot loops' code. The sanitizer build batches them too.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  set_target_properties(rootdem_sim rootdem_analysis PROPERTIES UNITY_BUILD OFF)
+endif()
 add_subdirectory(workflow)
 add_subdirectory(app)
 add_subdirectory(plot)

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "analysis/line_fit.hpp"
+#include "analysis/sample_median.hpp"
 
 namespace rootdem::analysis {
 
@@ -47,12 +48,6 @@ std::vector<double> local_dimensions(const std::vector<double>& x, const std::ve
   return d;
 }
 
-double median_of(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 struct Range {
   int first;
   int last;
@@ -67,7 +62,7 @@ bool wide_enough(const std::vector<double>& sizes, Range r, const FitRangeOption
 Range straight_part(const std::vector<double>& sizes, const std::vector<double>& local, Range r, const FitRangeOptions& o) {
   while (true) {
     const std::vector<double> inside(local.begin() + r.first, local.begin() + r.last + 1);
-    const double med = median_of(inside);
+    const double med = sample_median(inside);
     const double dev_first = std::abs(local[static_cast<std::size_t>(r.first)] - med);
     const double dev_last = std::abs(local[static_cast<std::size_t>(r.last)] - med);
     const bool can_trim_first = wide_enough(sizes, {r.first + 1, r.last}, o);

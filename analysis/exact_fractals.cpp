@@ -1,6 +1,7 @@
 #include "analysis/exact_fractals.hpp"
 
 #include "analysis/koch_curve.hpp"
+#include "analysis/subpixel_drawing.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -11,14 +12,6 @@ namespace rootdem::analysis::testing {
 
 namespace {
 
-// Drawing uses 1/256 px fixed point (cv::line shift) so that sub-pixel vertices stay exact.
-constexpr int kShift = 8;
-constexpr double kScale = 1 << kShift;
-
-cv::Point fixed_point(double x, double y) {
-  return {static_cast<int>(std::lround(x * kScale)), static_cast<int>(std::lround(y * kScale))};
-}
-
 }  // namespace
 
 cv::Mat straight_line(int size, double angle_deg) {
@@ -27,16 +20,16 @@ cv::Mat straight_line(int size, double angle_deg) {
   const double half = 0.45 * size;
   const double cx = 0.5 * (size - 1);
   const double cy = 0.5 * (size - 1);
-  cv::line(img, fixed_point(cx - half * std::cos(a), cy - half * std::sin(a)),
-           fixed_point(cx + half * std::cos(a), cy + half * std::sin(a)), 255, 1, cv::LINE_8, kShift);
+  cv::line(img, subpixel_point(cx - half * std::cos(a), cy - half * std::sin(a)),
+           subpixel_point(cx + half * std::cos(a), cy + half * std::sin(a)), 255, 1, cv::LINE_8, kSubpixelShift);
   return img;
 }
 
 cv::Mat circle_outline(int size) {
   cv::Mat img = cv::Mat::zeros(size, size, CV_8UC1);
   const double c = 0.5 * (size - 1);
-  cv::circle(img, fixed_point(c, c), static_cast<int>(std::lround(0.45 * size * kScale)), 255, 1,
-             cv::LINE_8, kShift);
+  cv::circle(img, subpixel_point(c, c), static_cast<int>(std::lround(0.45 * size * kSubpixelScale)), 255, 1,
+             cv::LINE_8, kSubpixelShift);
   return img;
 }
 
@@ -75,8 +68,8 @@ cv::Mat sierpinski_gasket(int size) {
     tri_side /= 2.0;
   }
   for (const Tri& t : tris) {
-    const cv::Point v[3] = {fixed_point(t.a.x, t.a.y), fixed_point(t.b.x, t.b.y), fixed_point(t.c.x, t.c.y)};
-    cv::fillConvexPoly(img, v, 3, 255, cv::LINE_8, kShift);
+    const cv::Point v[3] = {subpixel_point(t.a.x, t.a.y), subpixel_point(t.b.x, t.b.y), subpixel_point(t.c.x, t.c.y)};
+    cv::fillConvexPoly(img, v, 3, 255, cv::LINE_8, kSubpixelShift);
   }
   return img;
 }

@@ -1,4 +1,5 @@
 #include "analysis/koch_curve.hpp"
+#include "analysis/subpixel_drawing.hpp"
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -7,14 +8,6 @@
 namespace rootdem::analysis {
 
 namespace {
-
-// Drawing uses 1/256 px fixed point (cv::polylines shift) so that sub-pixel vertices stay exact.
-constexpr int kShift = 8;
-constexpr double kScale = 1 << kShift;
-
-cv::Point fixed_point(double x, double y) {
-  return {static_cast<int>(std::lround(x * kScale)), static_cast<int>(std::lround(y * kScale))};
-}
 
 // Replaces every segment by the four of the Koch generator until segments are about 1.5 px;
 // the bump points to the left of each segment's direction (image y grows downwards).
@@ -42,8 +35,8 @@ cv::Mat draw_polyline(int size, const std::vector<cv::Point2d>& pts) {
   cv::Mat img = cv::Mat::zeros(size, size, CV_8UC1);
   std::vector<cv::Point> poly;
   poly.reserve(pts.size());
-  for (const cv::Point2d& p : pts) poly.push_back(fixed_point(p.x, p.y));
-  cv::polylines(img, poly, false, 255, 1, cv::LINE_8, kShift);
+  for (const cv::Point2d& p : pts) poly.push_back(subpixel_point(p.x, p.y));
+  cv::polylines(img, poly, false, 255, 1, cv::LINE_8, kSubpixelShift);
   return img;
 }
 

@@ -54,8 +54,8 @@ PathShape path_shape(const RootPath& path) {
 
 namespace {
 
-constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+constexpr int kStepDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+constexpr int kStepDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
 struct Part {
   std::vector<cv::Point> pixels;
@@ -112,7 +112,7 @@ RootArchitecture decompose_skeleton(const cv::Mat& skeleton, const ArchitectureO
       if (d > dist[static_cast<std::size_t>(v)]) continue;
       const cv::Point p = part.pixels[static_cast<std::size_t>(v)];
       for (int k = 0; k < 8; ++k) {
-        const int x = p.x + kDx[k], y = p.y + kDy[k];
+        const int x = p.x + kStepDx[k], y = p.y + kStepDy[k];
         if (x < 0 || y < 0 || x >= skeleton.cols || y >= skeleton.rows) continue;
         const int w = index.at<int>(y, x);
         if (w < 0) continue;

@@ -5,20 +5,13 @@
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
+#include "analysis/pixel_neighbours.hpp"
+#include "analysis/sample_median.hpp"
 #include "analysis/skeleton_metrics.hpp"
 
 namespace rootdem::analysis {
 
 namespace {
-
-bool on(const cv::Mat& s, int x, int y) { return x >= 0 && y >= 0 && x < s.cols && y < s.rows && s.at<unsigned char>(y, x); }
-
-double median_of(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 std::vector<LengthBin> bins_from_bounds(const std::vector<double>& bounds_px) {
   std::vector<LengthBin> bins;
@@ -69,7 +62,7 @@ RootTraits measure_traits(const cv::Mat& mask, const cv::Mat& skeleton, const cv
       for (int x = box_px.x; x < box_px.x + box_px.width; ++x) count += m[x] && (x == 0 || !m[x - 1]);
       if (count > 0) per_row.push_back(count);
     }
-    t.median_roots_per_row = median_of(per_row);
+    t.median_roots_per_row = sample_median(per_row);
     t.max_roots_per_row = per_row.empty() ? 0.0 : *std::max_element(per_row.begin(), per_row.end());
     const int bins = static_cast<int>(std::ceil(box_px.height / bin));
     for (int i = 0; i < bins; ++i) t.length_by_depth.push_back({i * bin, (i + 1) * bin, 0.0});
@@ -89,9 +82,9 @@ RootTraits measure_traits(const cv::Mat& mask, const cv::Mat& skeleton, const cv
         const double d = std::max(0.0, 2.0 * distance.at<float>(y, x) - 1.0);
         diameters.push_back(d);
         double links = 0;
-        links += on(skeleton, x + 1, y) + on(skeleton, x, y + 1);
-        if (on(skeleton, x + 1, y + 1) && !on(skeleton, x + 1, y) && !on(skeleton, x, y + 1)) links += std::sqrt(2.0);
-        if (on(skeleton, x - 1, y + 1) && !on(skeleton, x - 1, y) && !on(skeleton, x, y + 1)) links += std::sqrt(2.0);
+        links += is_set(skeleton, x + 1, y) + is_set(skeleton, x, y + 1);
+        if (is_set(skeleton, x + 1, y + 1) && !is_set(skeleton, x + 1, y) && !is_set(skeleton, x, y + 1)) links += std::sqrt(2.0);
+        if (is_set(skeleton, x - 1, y + 1) && !is_set(skeleton, x - 1, y) && !is_set(skeleton, x, y + 1)) links += std::sqrt(2.0);
         raw += links;
         const double r = 0.5 * d;
         volume += CV_PI * r * r * links;
@@ -109,7 +102,7 @@ RootTraits measure_traits(const cv::Mat& mask, const cv::Mat& skeleton, const cv
     for (std::size_t k = 0; k < by_depth.size(); ++k) t.length_by_depth[k].length_px = by_depth[k] * to_kimura;
     t.volume_px3 = volume * to_kimura;
     t.surface_area_px2 = surface * to_kimura;
-    t.median_diameter_px = median_of(diameters);
+    t.median_diameter_px = sample_median(diameters);
     t.max_diameter_px = diameters.empty() ? 0.0 : *std::max_element(diameters.begin(), diameters.end());
     t.branching_frequency_per_px = total_length_px > 0 ? t.branch_points / total_length_px : 0.0;
   }

@@ -1,6 +1,7 @@
 #include "analysis/skeleton.hpp"
 
 #include "analysis/components.hpp"
+#include "analysis/pixel_neighbours.hpp"
 #include "analysis/skeleton_metrics.hpp"
 #include "analysis/thinning_tiles.hpp"
 
@@ -14,23 +15,11 @@ namespace rootdem::analysis {
 
 const char* to_string(ThinningMethod m) { return m == ThinningMethod::guo_hall ? "guo-hall" : "zhang-suen"; }
 
-namespace {
-
-// Neighbour offsets in cyclic order N, NE, E, SE, S, SW, W, NW.
-constexpr std::array<int, 8> kDx{0, 1, 1, 1, 0, -1, -1, -1};
-constexpr std::array<int, 8> kDy{-1, -1, 0, 1, 1, 1, 0, -1};
-
-bool on(const cv::Mat& img, int x, int y) {
-  return x >= 0 && y >= 0 && x < img.cols && y < img.rows && img.at<unsigned char>(y, x) != 0;
-}
-
-}  // namespace
-
 int crossing_number(const cv::Mat& s, int x, int y) {
   int transitions = 0;
   for (int i = 0; i < 8; ++i) {
-    const bool a = on(s, x + kDx[static_cast<std::size_t>(i)], y + kDy[static_cast<std::size_t>(i)]);
-    const bool b = on(s, x + kDx[static_cast<std::size_t>((i + 1) % 8)], y + kDy[static_cast<std::size_t>((i + 1) % 8)]);
+    const bool a = is_set(s, x + kRingDx[static_cast<std::size_t>(i)], y + kRingDy[static_cast<std::size_t>(i)]);
+    const bool b = is_set(s, x + kRingDx[static_cast<std::size_t>((i + 1) % 8)], y + kRingDy[static_cast<std::size_t>((i + 1) % 8)]);
     transitions += !a && b;
   }
   return transitions;
@@ -72,8 +61,8 @@ Walk walk_from_tip(const cv::Mat& s, cv::Point tip, double limit) {
   while (w.length <= limit) {
     std::vector<cv::Point> next;
     for (int i = 0; i < 8; ++i) {
-      const cv::Point p(cur.x + kDx[static_cast<std::size_t>(i)], cur.y + kDy[static_cast<std::size_t>(i)]);
-      if (on(s, p.x, p.y) && !seen(p)) next.push_back(p);
+      const cv::Point p(cur.x + kRingDx[static_cast<std::size_t>(i)], cur.y + kRingDy[static_cast<std::size_t>(i)]);
+      if (is_set(s, p.x, p.y) && !seen(p)) next.push_back(p);
     }
     if (next.empty()) return w;  // the branch ends in another tip: not a spur
     // Of several unvisited neighbours (a staircase corner), continue from the one that leads on.
@@ -82,8 +71,8 @@ Walk walk_from_tip(const cv::Mat& s, cv::Point tip, double limit) {
     for (const cv::Point& c : next) {
       int ahead = 0;
       for (int i = 0; i < 8; ++i) {
-        const cv::Point p(c.x + kDx[static_cast<std::size_t>(i)], c.y + kDy[static_cast<std::size_t>(i)]);
-        if (on(s, p.x, p.y) && !seen(p) && p != c) ++ahead;
+        const cv::Point p(c.x + kRingDx[static_cast<std::size_t>(i)], c.y + kRingDy[static_cast<std::size_t>(i)]);
+        if (is_set(s, p.x, p.y) && !seen(p) && p != c) ++ahead;
       }
       if (ahead > best) best = ahead, step = c;
     }
@@ -117,7 +106,7 @@ int yokoi_8(const cv::Mat& s, int x, int y) {
   static constexpr std::array<int, 8> dx{1, 1, 0, -1, -1, -1, 0, 1};
   static constexpr std::array<int, 8> dy{0, -1, -1, -1, 0, 1, 1, 1};
   std::array<int, 9> c{};
-  for (std::size_t k = 0; k < 8; ++k) c[k] = on(s, x + dx[k], y + dy[k]) ? 0 : 1;
+  for (std::size_t k = 0; k < 8; ++k) c[k] = is_set(s, x + dx[k], y + dy[k]) ? 0 : 1;
   c[8] = c[0];
   int n = 0;
   for (std::size_t k = 0; k < 8; k += 2) n += c[k] - c[k] * c[k + 1] * c[(k + 2) % 8];
@@ -131,10 +120,10 @@ void remove_staircase_corners(cv::Mat& s) {
     auto* row = s.ptr<unsigned char>(y);
     for (int x = 0; x < s.cols; ++x) {
       if (!row[x]) continue;
-      const bool n = on(s, x, y - 1), e = on(s, x + 1, y), so = on(s, x, y + 1), w = on(s, x - 1, y);
+      const bool n = is_set(s, x, y - 1), e = is_set(s, x + 1, y), so = is_set(s, x, y + 1), w = is_set(s, x - 1, y);
       if (!((n && e) || (e && so) || (so && w) || (w && n))) continue;
       int neighbours = 0;
-      for (int i = 0; i < 8; ++i) neighbours += on(s, x + kDx[static_cast<std::size_t>(i)], y + kDy[static_cast<std::size_t>(i)]);
+      for (int i = 0; i < 8; ++i) neighbours += is_set(s, x + kRingDx[static_cast<std::size_t>(i)], y + kRingDy[static_cast<std::size_t>(i)]);
       // A simple pixel that is not a tip: removing it neither cuts the line nor shortens it.
       if (neighbours >= 2 && yokoi_8(s, x, y) == 1) row[x] = 0;
     }

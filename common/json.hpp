@@ -14,3 +14,12 @@
   ((condition) ? void(0) : [] { throw std::logic_error("a JSON value read where none is (missing key)"); }())
 
 #include <nlohmann/json.hpp>
+
+#include <cmath>
+
+namespace rootdem {
+
+// A measure as JSON: null where it could not be taken (JSON has no NaN).
+inline nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+}  // namespace rootdem

@@ -17,8 +17,6 @@ namespace {
 // deeper layers slightly lighter so an interface stays visible.
 constexpr float kSoilGreyByLayer[4] = {0.17f, 0.22f, 0.26f, 0.30f};
 
-std::uint8_t to_byte(float v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
-
 // Contact point on wall w of a disk centred at (x, y) mm: the centre's projection on the wall.
 void wall_point(const Snapshot& s, std::uint32_t wall, double x, double y, double& wx, double& wy) {
   wx = x;
@@ -92,7 +90,7 @@ void build_force_segments(const Snapshot& s, const ImageGeometry& g, const Force
     const double alpha = std::min(1.0, width);
     SegmentInstance seg{static_cast<float>(g.x_px(a.x_mm)), static_cast<float>(g.y_px(a.y_mm)),
                         static_cast<float>(g.x_px(bx)),     static_cast<float>(g.y_px(by)),
-                        static_cast<float>(half),           {colour.r, colour.g, colour.b, to_byte(float(alpha))}};
+                        static_cast<float>(half),           {colour.r, colour.g, colour.b, unit_to_byte(float(alpha))}};
     out.push_back(seg);
   }
 }
@@ -106,9 +104,9 @@ void build_force_disks(const Snapshot& s, const ImageGeometry& g, bool root, std
       throw InputError("snapshot disk " + std::to_string(i) + " with a non-finite centre or a radius that is not > 0");
     DiskTint tint;
     if (root) {
-      tint = {to_byte(kRootColour.r), to_byte(kRootColour.g), to_byte(kRootColour.b), 0};
+      tint = {unit_to_byte(kRootColour.r), unit_to_byte(kRootColour.g), unit_to_byte(kRootColour.b), 0};
     } else {
-      const std::uint8_t v = to_byte(kSoilGreyByLayer[std::min<std::size_t>(d.layer, 3)]);
+      const std::uint8_t v = unit_to_byte(kSoilGreyByLayer[std::min<std::size_t>(d.layer, 3)]);
       tint = {v, v, v, 0};
     }
     out.push_back({static_cast<float>(g.x_px(d.x_mm)), static_cast<float>(g.y_px(d.y_mm)),

@@ -3,6 +3,8 @@
 // agree pixel for pixel. Image x runs right from the box's left wall, image y runs down from the
 // box top (row 0 is the top row); pixel (col, row) covers [col, col+1) x [row, row+1) in these
 // continuous coordinates, so a point lands in pixel (floor(x_px), floor(y_px)).
+#include <cmath>
+
 #include "render/render_options.hpp"
 #include "sim/snapshot.hpp"
 
@@ -24,5 +26,8 @@ struct ImageGeometry {
 // Geometry of `snap` under `options`. Throws InputError for a degenerate box or an image beyond
 // kMaxImageSidePx / kMaxImagePixels, giving the scales that would fit this box.
 ImageGeometry image_geometry(const Snapshot& snap, const RenderOptions& options);
+
+// A length or coordinate in pixels rounded to the nearest whole pixel, for drawing calls.
+inline int rounded_px(double v) { return static_cast<int>(std::lround(v)); }
 
 }  // namespace rootdem::render

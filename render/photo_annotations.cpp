@@ -13,13 +13,11 @@ namespace {
 
 cv::Scalar bgr(const Rgb& c) { return cv::Scalar(c.b * 255.0, c.g * 255.0, c.r * 255.0); }
 
-int px(double v) { return static_cast<int>(std::lround(v)); }
-
 // The frame lies inside the box edge, where the walls are, so it never needs a margin.
 void draw_frame(cv::Mat& img, const ImageGeometry& g) {
-  const int t = std::max(1, px(g.length_px(0.5)));
-  const int x0 = px(g.x_px(0)), x1 = px(g.x_px(g.box_width_mm));
-  const int y0 = px(g.y_px(g.box_height_mm)), y1 = px(g.y_px(0));
+  const int t = std::max(1, rounded_px(g.length_px(0.5)));
+  const int x0 = rounded_px(g.x_px(0)), x1 = rounded_px(g.x_px(g.box_width_mm));
+  const int y0 = rounded_px(g.y_px(g.box_height_mm)), y1 = rounded_px(g.y_px(0));
   const cv::Scalar c = bgr(kFrameColour);
   const cv::Rect sides[] = {{x0, y0, x1 - x0, t}, {x0, y1 - t, x1 - x0, t}, {x0, y0, t, y1 - y0}, {x1 - t, y0, t, y1 - y0}};
   for (const auto& r : sides) cv::rectangle(img, r & cv::Rect(0, 0, img.cols, img.rows), c, cv::FILLED);
@@ -30,10 +28,10 @@ void draw_scale_bar(cv::Mat& img, const ImageGeometry& g) {
   const double length_mm = scale_bar_length_mm(g.box_width_mm);
   const double inset_mm = 0.03 * g.box_width_mm;
   const double thickness_mm = 0.008 * g.box_width_mm;
-  const int x = px(g.x_px(inset_mm));
-  const int y = px(g.y_px(g.box_height_mm - inset_mm));
-  const int w = std::max(1, px(g.length_px(length_mm)));
-  const int h = std::max(2, px(g.length_px(thickness_mm)));
+  const int x = rounded_px(g.x_px(inset_mm));
+  const int y = rounded_px(g.y_px(g.box_height_mm - inset_mm));
+  const int w = std::max(1, rounded_px(g.length_px(length_mm)));
+  const int h = std::max(2, rounded_px(g.length_px(thickness_mm)));
   const cv::Scalar c = bgr(kScaleBarColour);
   cv::rectangle(img, cv::Rect(x, y, w, h) & cv::Rect(0, 0, img.cols, img.rows), c, cv::FILLED);
 
@@ -42,8 +40,8 @@ void draw_scale_bar(cv::Mat& img, const ImageGeometry& g) {
   // Hershey simplex capitals are about 22 px tall at font scale 1.
   const double text_px = std::max(8.0, g.length_px(0.025 * g.box_width_mm));
   const double font_scale = text_px / 22.0;
-  const int stroke = std::max(1, px(font_scale * 1.6));
-  const cv::Point origin(x + w + px(text_px * 0.5), y + h / 2 + px(text_px / 2));
+  const int stroke = std::max(1, rounded_px(font_scale * 1.6));
+  const cv::Point origin(x + w + rounded_px(text_px * 0.5), y + h / 2 + rounded_px(text_px / 2));
   cv::putText(img, label, origin, cv::FONT_HERSHEY_SIMPLEX, font_scale, c, stroke, cv::LINE_AA);
 }
 

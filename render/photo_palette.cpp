@@ -36,22 +36,18 @@ std::uint32_t mix32(std::uint32_t x) {
 
 float unit(std::uint32_t bits) { return static_cast<float>(bits & 0xffffU) / 65535.0f; }
 
-std::uint8_t to_byte(float v) {
-  return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
-}
-
 }  // namespace
 
 DiskTint photo_tint(const SnapshotDisk& disk, std::size_t index) {
   if (disk.kind == DiskKind::Root)
-    return {to_byte(kRootColour.r), to_byte(kRootColour.g), to_byte(kRootColour.b), to_byte(kRootRimDarkening)};
+    return {unit_to_byte(kRootColour.r), unit_to_byte(kRootColour.g), unit_to_byte(kRootColour.b), unit_to_byte(kRootRimDarkening)};
   const Rgb base = kLayerBase[std::min<std::size_t>(disk.layer, kLayerBase.size() - 1)];
   const float gain = kSizeClassGain[std::min<std::size_t>(disk.size_class, kSizeClassGain.size() - 1)];
   const std::uint32_t h = mix32(static_cast<std::uint32_t>(index) ^ 0x9e3779b9U);
   const float brightness = gain * (1.0f + kBrightnessJitter * (2.0f * unit(h) - 1.0f));
   const float warmth = kWarmthJitter * (2.0f * unit(h >> 16) - 1.0f);
-  return {to_byte(base.r * brightness * (1.0f + warmth)), to_byte(base.g * brightness),
-          to_byte(base.b * brightness * (1.0f - warmth)), to_byte(kSoilRimDarkening)};
+  return {unit_to_byte(base.r * brightness * (1.0f + warmth)), unit_to_byte(base.g * brightness),
+          unit_to_byte(base.b * brightness * (1.0f - warmth)), unit_to_byte(kSoilRimDarkening)};
 }
 
 }  // namespace rootdem::render

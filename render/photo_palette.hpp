@@ -4,7 +4,9 @@
 // Per-grain variation comes from a hash of the disk's index in the snapshot, so the same snapshot
 // always renders the same bytes and a grain keeps its shade from frame to frame as long as the
 // simulator keeps disk order stable.
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -24,6 +26,11 @@ inline constexpr Rgb kAirColour{0.10f, 0.10f, 0.11f};     // above the soil surf
 inline constexpr Rgb kRootColour{0.95f, 0.925f, 0.84f};   // cream-white
 inline constexpr Rgb kFrameColour{0.45f, 0.45f, 0.47f};
 inline constexpr Rgb kScaleBarColour{0.97f, 0.97f, 0.97f};
+
+// A colour channel in [0, 1] (clamped) as a byte.
+inline std::uint8_t unit_to_byte(float v) {
+  return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+}
 
 // Tint of disk `index` of a snapshot: soil by layer and size class with mild variation, root plain.
 DiskTint photo_tint(const SnapshotDisk& disk, std::size_t index);

@@ -6,14 +6,9 @@
 
 #include "sim/root_bond_law.hpp"
 #include "sim/soil_generation.hpp"
+#include "sim/species.hpp"
 
 namespace rootdem {
-
-namespace {
-
-double disk_mass(double r, double rho, double t) { return rho * std::numbers::pi * r * r * t; }
-
-}  // namespace
 
 RootModel::RootModel(const SceneDef& scene) : scene_(scene) {}
 
@@ -249,7 +244,7 @@ void RootModel::thicken(World& world) {
     const double step = std::min(radius_rate_m_s_[k] * dt, std::fabs(target - now));
     const double next = target > now ? now + step : now - step;
     const double m = parts.props.mass_kg[i];
-    const double m_new = disk_mass(next, scene_.root.density_kg_m3, scene_.box.thickness_m);
+    const double m_new = disk_mass_kg(next, scene_.root.density_kg_m3, scene_.box.thickness_m);
     const bool moving = parts.props.inv_mass[i] > 0;
     if (moving) {
       // Added mass is accreted at rest: the element keeps its momentum (v' = m v / m'). Mass that

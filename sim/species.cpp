@@ -10,10 +10,6 @@ namespace rootdem {
 
 namespace {
 
-double disk_mass(double radius_m, double density, double thickness_m) {
-  return density * std::numbers::pi * radius_m * radius_m * thickness_m;
-}
-
 double reduced_mass(double ma, double mb) {
   if (ma == 0) return mb;
   if (mb == 0) return ma;
@@ -65,7 +61,7 @@ double layer_stiffness_factor(const SceneDef& scene, const Partner& a, const Par
   const double rho_ref = scene.soil.reference_density_kg_m3;
   auto m = [&](const Partner& p, bool reference) {
     if (p.density_kg_m3 == 0) return 0.0;  // a wall
-    return disk_mass(r, p.is_soil && reference ? rho_ref : p.density_kg_m3, t);
+    return disk_mass_kg(r, p.is_soil && reference ? rho_ref : p.density_kg_m3, t);
   };
   return reduced_mass(m(a, false), m(b, false)) / reduced_mass(m(a, true), m(b, true));
 }
@@ -91,7 +87,7 @@ SpeciesTable build_species_table(const SceneDef& scene) {
       std::ostringstream label;
       label << "soil[" << soil.layers[l].name << "] r=" << soil.radii_m[c] * 1e3 << " mm";
       const double rho = soil.layers[l].density_kg_m3;
-      table.species_.push_back({l, c, false, soil.radii_m[c], disk_mass(soil.radii_m[c], rho, t), label.str()});
+      table.species_.push_back({l, c, false, soil.radii_m[c], disk_mass_kg(soil.radii_m[c], rho, t), label.str()});
       density.push_back(rho);
     }
   }
@@ -102,13 +98,13 @@ SpeciesTable build_species_table(const SceneDef& scene) {
     const double r = root.zone_diameters_m[z] / 2;
     std::ostringstream label;
     label << "root r=" << r * 1e3 << " mm";
-    table.species_.push_back({layers, z, false, r, disk_mass(r, rho_root, t), label.str()});
+    table.species_.push_back({layers, z, false, r, disk_mass_kg(r, rho_root, t), label.str()});
     density.push_back(rho_root);
   }
   {
     const double r = root.zone_diameters_m.back() / 2;
     table.species_.push_back({layers, static_cast<std::uint8_t>(root.zone_diameters_m.size() - 1), true, r,
-                              disk_mass(r, rho_root, t), "root N0 (fixed)"});
+                              disk_mass_kg(r, rho_root, t), "root N0 (fixed)"});
     density.push_back(rho_root);
   }
   if (table.species_.size() > SpeciesTable::kMaxSpecies)
@@ -138,6 +134,10 @@ SpeciesTable build_species_table(const SceneDef& scene) {
     table.wall_[a] = resolve(scene.contacts.wall_soil, factor, rule, body_a, ContactBody{0.0, false});
   }
   return table;
+}
+
+double disk_mass_kg(double radius_m, double density_kg_m3, double thickness_m) {
+  return density_kg_m3 * std::numbers::pi * radius_m * radius_m * thickness_m;
 }
 
 }  // namespace rootdem

@@ -79,4 +79,7 @@ struct Partner {
 // stiffness rule (1 for the uniform paper bed).
 double layer_stiffness_factor(const SceneDef& scene, const Partner& a, const Partner& b);
 
+// Mass of a disk element: a cylinder of the box's thickness (the 2D model's out-of-plane depth).
+double disk_mass_kg(double radius_m, double density_kg_m3, double thickness_m);
+
 }  // namespace rootdem

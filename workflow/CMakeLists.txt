@@ -56,3 +56,6 @@ if(ROOTDEM_HAVE_MPI)
   target_compile_definitions(rootdem_workflow PRIVATE ROOTDEM_HAVE_MPI=1)
   target_link_libraries(rootdem_workflow PUBLIC MPI::MPI_CXX)
 endif()
+# The flexibility and speed-accuracy studies name their runs, points and scales alike, each in its
+# own file's anonymous namespace: one of them is compiled on its own in a unity build.
+set_source_files_properties(study_flexibility.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -1,4 +1,5 @@
 #include "workflow/analysis_bench.hpp"
+#include "workflow/elapsed.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -75,8 +76,6 @@ cv::Mat synthetic_root_photo(int size) {
   cv::GaussianBlur(photo, photo, cv::Size(), 0.8);
   return photo;
 }
-
-double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 void validate(const AnalysisBenchOptions& args) {
   if (args.size < 256 || args.size > 8192)

@@ -10,9 +10,9 @@
 
 namespace rootdem::workflow {
 
-ProbeResult probe_drop(const SceneDef& scene, double duration_s) {
+DropResult probe_drop(const SceneDef& scene, double duration_s) {
   const auto t0 = std::chrono::steady_clock::now();
-  ProbeResult r;
+  DropResult r;
   World world(scene);
   place_soil(world, scene, {});
   RuntimeGuard guard(scene.numerics);
@@ -38,7 +38,7 @@ BlowupSearch find_blowup_dt(SceneDef scene, const std::vector<double>& scan, dou
   scene.numerics.allow_unstable = true;
   auto probe = [&](double dt) {
     scene.numerics.dt_s = dt;
-    const ProbeResult r = probe_drop(scene, duration_s);
+    const DropResult r = probe_drop(scene, duration_s);
     s.samples.push_back({dt, r.tripped, r.steps, r.wall_time_s});
     return r.tripped;
   };

@@ -12,7 +12,7 @@
 
 namespace rootdem::workflow {
 
-struct ProbeResult {
+struct DropResult {
   bool tripped = false;       // the guard threw
   std::uint64_t steps = 0;    // steps taken (up to the trip)
   std::string message;        // the guard's message when it tripped
@@ -21,7 +21,7 @@ struct ProbeResult {
 
 // Places scene.soil.count disks in the generation box and steps them for `duration_s` of simulated
 // time at scene.numerics.dt_s, checking the guard as a run does.
-ProbeResult probe_drop(const SceneDef& scene, double duration_s);
+DropResult probe_drop(const SceneDef& scene, double duration_s);
 
 struct BlowupSample {
   double dt_s = 0;

@@ -1,4 +1,5 @@
 #include "workflow/flexibility_fit.hpp"
+#include "workflow/not_a_number.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,8 +11,6 @@
 namespace rootdem::workflow {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // y = c0 + c1·x by weighted least squares (GSL), with the weighted R² of the fit.
 struct WeightedLine {

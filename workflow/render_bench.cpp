@@ -1,4 +1,5 @@
 #include "workflow/render_bench.hpp"
+#include "workflow/elapsed.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -55,10 +56,6 @@ Snapshot with_root_prefix(const Snapshot& full, std::size_t soil, std::size_t ro
   s.disks.resize(soil + std::min(root_elements, full.disks.size() - soil));
   s.root_chain.resize(s.disks.size() - soil);
   return s;
-}
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 // One measure per series name (the JSON key it is summarised under), one value per measured frame.

@@ -8,8 +8,6 @@ namespace rootdem::workflow {
 
 namespace {
 
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 Check base(std::string name, CheckKind kind, Rule rule, std::string description) {
   Check c;
   c.name = std::move(name);

@@ -59,7 +59,7 @@ std::string num(const json& v, int digits = 4) {
 
 std::string text(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
 
-std::string mean_ci(const json& s, int digits = 4) {
+std::string mean_ci_text(const json& s, int digits = 4) {
   if (!s.is_object() || !get(s, "mean").is_number()) return "–";
   std::string out = num(get(s, "mean"), digits);
   const json& lo = item(get(s, "ci95"), 0);
@@ -149,7 +149,7 @@ void write_checks(std::ostringstream& h, const json& r) {
     if (p.contains("ratio_to_cap_reaction")) {
       const json& q = get(p, "ratio_to_cap_reaction");
       h << "<p>Resistance of the standard probe over the root's cap reaction, per bed, mean over " << num(get(q, "from_depth_mm"), 0)
-        << "–" << num(get(q, "to_depth_mm"), 0) << " mm: " << mean_ci(get(q, "stats"), 2) << "; for real roots "
+        << "–" << num(get(q, "to_depth_mm"), 0) << " mm: " << mean_ci_text(get(q, "stats"), 2) << "; for real roots "
         << num(item(get(q, "literature_range"), 0), 0) << "–" << num(item(get(q, "literature_range"), 1), 0) << " (" << esc(value_or(q, "literature", ""))
         << ").</p>\n";
     }
@@ -168,7 +168,7 @@ void write_dimensions(std::ostringstream& h, const json& r) {
        "final root's exact mask, thinned and box-counted; photographs: D ± 95 % CI of the fit. Paper values from "
        "Results 2 and Discussion 3.1.</p>\n<table><tr><th>root</th><th>source</th><th>D</th><th>paper</th></tr>\n";
   for (const auto& row : get(r, "dimension_table")) {
-    std::string d = mean_ci(row);
+    std::string d = mean_ci_text(row);
     if (value_or(row, "source", "") == "photo" && get(row, "ci95").is_array())
       d = num(get(row, "mean")) + " [" + num(item(get(row, "ci95"), 0)) + ", " + num(item(get(row, "ci95"), 1)) + "]";
     if (value_or(row, "source", "") == "paper") d = "–";
@@ -187,10 +187,10 @@ void write_dimensions(std::ostringstream& h, const json& r) {
       std::size_t reused = 0;
       for (const auto& run : get(e, "runs")) reused += value_or(run, "reused", false) ? 1 : 0;
       h << "<tr><td>" << esc(it.key()) << "</td><td>" << value_or(e, "finished", 0) << " of " << get(e, "runs").size()
-        << " finished (" << reused << " reused)</td><td>" << mean_ci(get(s, "root_length_mm"), 1) << "</td><td>"
-        << mean_ci(get(s, "tip_depth_mm"), 1) << "</td><td>" << mean_ci(get(s, "tip_depth_at_0.20s_mm"), 1) << "</td><td>"
-        << mean_ci(get(s, "tortuosity_top"), 3) << " / " << mean_ci(get(s, "tortuosity_bottom"), 3) << "</td><td>"
-        << mean_ci(get(s, "cap_reaction_depth_slope_N_per_mm"), 6) << "</td><td>" << num(get(e, "wall_time_s"), 0) << "</td></tr>\n";
+        << " finished (" << reused << " reused)</td><td>" << mean_ci_text(get(s, "root_length_mm"), 1) << "</td><td>"
+        << mean_ci_text(get(s, "tip_depth_mm"), 1) << "</td><td>" << mean_ci_text(get(s, "tip_depth_at_0.20s_mm"), 1) << "</td><td>"
+        << mean_ci_text(get(s, "tortuosity_top"), 3) << " / " << mean_ci_text(get(s, "tortuosity_bottom"), 3) << "</td><td>"
+        << mean_ci_text(get(s, "cap_reaction_depth_slope_N_per_mm"), 6) << "</td><td>" << num(get(e, "wall_time_s"), 0) << "</td></tr>\n";
     }
     h << "</table>\n<p>Each run's files (summary.json, timeseries.csv, root.csv, root.rsml, frames/) are in "
          "<code>ensembles/&lt;case&gt;/runs/&lt;id&gt;/</code>; <code>ensembles/&lt;case&gt;/sweep.csv</code> tabulates them.</p>\n";

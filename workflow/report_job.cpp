@@ -357,7 +357,7 @@ void measure_roots(ReportRun& r) {
 
 // 4. The penetrometer study in the uniform scene's beds, at the roots' own speed and a little
 //    deeper than the deepest root; the probes not run are listed as not requested.
-void run_penetrometer(ReportRun& r, ReportProgress& progress) {
+void run_penetrometer_case(ReportRun& r, ReportProgress& progress) {
   const ReportOptions& o = r.o;
   if (o.wants_penetrometer()) {
     const double speed = (r.uniform_runs ? mean_tip_speed_mm_s(r.uniform_runs->runs) : std::nullopt)
@@ -572,7 +572,7 @@ ReportOutcome run_report(ReportOptions o) {
   }
   progress.begin("measuring the simulated roots");
   measure_roots(r);
-  run_penetrometer(r, progress);
+  run_penetrometer_case(r, progress);
   check_photo_pipeline(r);
   analyse_photos(r, progress);
   progress.begin(o.figures ? "drawing the figures" : "figures left out (--no-figures)");

@@ -1,4 +1,5 @@
 #include "workflow/root_geometry.hpp"
+#include "workflow/not_a_number.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +9,6 @@
 namespace rootdem::workflow {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct Polyline {
   std::vector<double> x, y;

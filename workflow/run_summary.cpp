@@ -32,8 +32,6 @@ std::optional<nlohmann::json> read_summary(const std::filesystem::path& run_dir)
 namespace {
 
 // JSON has no NaN: a value that could not be measured is null.
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 }  // namespace
 
 void write_summary(const std::filesystem::path& run_dir, const Simulation& sim, const StabilityReport& stability,

@@ -162,7 +162,7 @@ struct Case {
   bool wrong() const { return !estimate || std::abs(delta_d) > kMaxDeltaD; }
 };
 
-std::string fmt(double v) {
+std::string with_5_digits(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.5g", v);
   return b;
@@ -242,10 +242,10 @@ void write_cases_csv(const std::vector<Case>& cases, const fs::path& file) {
     std::string st = c.status;
     for (char& ch : st)
       if (ch == ',' || ch == '\n' || ch == '"') ch = ';';
-    csv << c.pattern << ',' << c.degradation << ',' << c.severity << ',' << fmt(c.level) << ',' << (c.unreliable() ? 0 : 1)
-        << ',' << (c.estimate ? 1 : 0) << ',' << fmt(c.d) << ',' << fmt(c.delta_d) << ',' << fmt(c.ci_half) << ','
-        << fmt(c.r2) << ',' << fmt(c.seg_iou) << ',' << fmt(c.length_ratio) << ',' << c.failed_stage << ','
-        << fmt(c.ms) << ",\"" << st << "\"\n";
+    csv << c.pattern << ',' << c.degradation << ',' << c.severity << ',' << with_5_digits(c.level) << ',' << (c.unreliable() ? 0 : 1)
+        << ',' << (c.estimate ? 1 : 0) << ',' << with_5_digits(c.d) << ',' << with_5_digits(c.delta_d) << ',' << with_5_digits(c.ci_half) << ','
+        << with_5_digits(c.r2) << ',' << with_5_digits(c.seg_iou) << ',' << with_5_digits(c.length_ratio) << ',' << c.failed_stage << ','
+        << with_5_digits(c.ms) << ",\"" << st << "\"\n";
   }
   write_file_atomic(file, csv.str());
 }
@@ -298,7 +298,7 @@ nlohmann::json rendered_root_limits(const std::vector<Case>& cases, nlohmann::js
       std::string text = "no failure in the range tried";
       for (const Case& c : cases)
         if (c.pattern == pattern && c.degradation == name && (c.failed_stage != "none" || c.wrong())) {
-          text = fmt(c.level) + " (" + c.failed_stage + (c.wrong() ? ", |ΔD| > 0.05" : ", |ΔD| <= 0.05") +
+          text = with_5_digits(c.level) + " (" + c.failed_stage + (c.wrong() ? ", |ΔD| > 0.05" : ", |ΔD| <= 0.05") +
                  (c.unreliable() ? ", flagged)" : ", not flagged)");
           break;
         }

@@ -1,4 +1,5 @@
 #include "workflow/study_flexibility.hpp"
+#include "workflow/not_a_number.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -28,10 +29,6 @@ namespace fs = std::filesystem;
 namespace {
 
 using Overrides = SceneOverrides;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string num(double v) { return toml_float(v); }
-
 // The paper's uniform scene on a strip of its bed (the paper bed would take hours for 35 runs): the
 // same laws, constants, sizes and root model, a 60 mm wide box of 3,000 disks (about 86 mm deep),
 // N0 20 mm under the surface, 0.05 s of growth. The bond shear spring is off, so EI is the only
@@ -113,12 +110,12 @@ Point run_point(double ei, double kn, double mean_d, const Scale& sc, const fs::
   p.ei = ei;
   p.eta = dimensionless_flexibility(kn, mean_d, ei);
   Overrides set = sc.base;
-  set.push_back({"root.bending_stiffness_N_m2", num(ei)});
+  set.push_back({"root.bending_stiffness_N_m2", toml_float(ei)});
   // A stiff root's bending zigzag may need a finer growth step: 80 % of the predicted limit.
   SceneDef s = load_scene(scene_path, as_overrides(set));
   const StabilityReport st = scene_stability(s);
   p.growth_dt_s = std::min(s.numerics.growth_step_s(), 0.8 * st.critical_dt_s);
-  if (p.growth_dt_s < s.numerics.growth_step_s()) set.push_back({"numerics.growth_dt_s", num(p.growth_dt_s)});
+  if (p.growth_dt_s < s.numerics.growth_step_s()) set.push_back({"numerics.growth_dt_s", toml_float(p.growth_dt_s)});
   char name[32];
   std::snprintf(name, sizeof name, "ei_%.0e", ei);
   const fs::path file = o.out / "sweeps" / (std::string(name) + ".toml");
@@ -163,14 +160,14 @@ void tabulate_points(const std::vector<Point>& points, PointTables& t) {
     t.worst_max_fraction = std::max(t.worst_max_fraction, mm.n ? mm.mean : 0.0);
     for (double x : f) t.highest_force = std::max(t.highest_force, x);
     auto ci = [](const MeanCi& m, int side) { return m.ci95_half ? m.mean + side * *m.ci95_half : kNaN; };
-    t.points_csv << num(p.ei) << ',' << num(p.eta) << ',' << num(p.growth_dt_s) << ',' << mf.n << ',' << num(mf.mean) << ','
-                 << num(ci(mf, -1)) << ',' << num(ci(mf, 1)) << ',' << num(mt.mean) << ',' << num(ci(mt, -1)) << ','
-                 << num(ci(mt, 1)) << ',' << num(md.mean) << ',' << num(ci(md, -1)) << ',' << num(ci(md, 1)) << ','
-                 << num(mm.n ? mm.mean : kNaN) << '\n';
+    t.points_csv << toml_float(p.ei) << ',' << toml_float(p.eta) << ',' << toml_float(p.growth_dt_s) << ',' << mf.n << ',' << toml_float(mf.mean) << ','
+                 << toml_float(ci(mf, -1)) << ',' << toml_float(ci(mf, 1)) << ',' << toml_float(mt.mean) << ',' << toml_float(ci(mt, -1)) << ','
+                 << toml_float(ci(mt, 1)) << ',' << toml_float(md.mean) << ',' << toml_float(ci(md, -1)) << ',' << toml_float(ci(md, 1)) << ','
+                 << toml_float(mm.n ? mm.mean : kNaN) << '\n';
     for (const auto& r : p.runs)
-      t.runs_csv << num(p.ei) << ',' << num(p.eta) << ',' << r.id << ',' << r.status << ',' << num(r.tip_force_N) << ','
-                 << num(r.tortuosity) << ',' << num(r.fractal_dimension) << ',' << num(r.tip_depth_mm) << ','
-                 << num(r.length_mm) << ',' << num(r.spring_mean_N) << ',' << num(r.max_stiffness_fraction) << '\n';
+      t.runs_csv << toml_float(p.ei) << ',' << toml_float(p.eta) << ',' << r.id << ',' << r.status << ',' << toml_float(r.tip_force_N) << ','
+                 << toml_float(r.tortuosity) << ',' << toml_float(r.fractal_dimension) << ',' << toml_float(r.tip_depth_mm) << ','
+                 << toml_float(r.length_mm) << ',' << toml_float(r.spring_mean_N) << ',' << toml_float(r.max_stiffness_fraction) << '\n';
     t.points.push_back({{"bending_stiffness_N_m2", p.ei},
                         {"flexibility", p.eta},
                         {"growth_dt_s", p.growth_dt_s},

@@ -68,15 +68,13 @@ struct SimConfig {
   bool is_default = false, is_reference = false;
 };
 
-std::string num(double v) { return toml_float(v); }
-
 // `shipped` is the base scene: its bed step (consolidation) and growth step (the root's limit).
 std::vector<SimConfig> sim_configs(bool quick, const Scale& sc, const SceneDef& shipped) {
   std::vector<SimConfig> c;
   const double bed_dt = shipped.numerics.dt_s, growth_dt = shipped.numerics.growth_step_s();
   // Reference: both steps halved, nothing asleep — the most faithful configuration tried.
-  c.push_back({"reference", "reference", "dt " + num(bed_dt / 2) + " s (growth " + num(growth_dt / 2) + " s), sleeping off",
-               {{"numerics.dt_s", num(bed_dt / 2)}, {"numerics.growth_dt_s", num(growth_dt / 2)}, {"sleeping.enabled", "false"}},
+  c.push_back({"reference", "reference", "dt " + toml_float(bed_dt / 2) + " s (growth " + toml_float(growth_dt / 2) + " s), sleeping off",
+               {{"numerics.dt_s", toml_float(bed_dt / 2)}, {"numerics.growth_dt_s", toml_float(growth_dt / 2)}, {"sleeping.enabled", "false"}},
                false, true});
   c.push_back({"default", "default", "shipped defaults", {}, true});
   // The dt knob scales the bed's step (1.25 × the shipped 2.0e-5 s is LAMMPS's 2.5e-5 s, past the
@@ -84,8 +82,8 @@ std::vector<SimConfig> sim_configs(bool quick, const Scale& sc, const SceneDef& 
   // at the root's limit when coarser (a coarser one is past the chain's critical step).
   for (double f : quick ? std::vector<double>{0.75, 1.25} : std::vector<double>{0.75, 1.25, 1.5}) {
     const double dt = f * bed_dt, growth = std::min(growth_dt, f * growth_dt);
-    c.push_back({"dt_" + num(dt), "dt", num(dt) + " s (growth " + num(growth) + " s)",
-                 {{"numerics.dt_s", num(dt)}, {"numerics.growth_dt_s", num(growth)}}});
+    c.push_back({"dt_" + toml_float(dt), "dt", toml_float(dt) + " s (growth " + toml_float(growth) + " s)",
+                 {{"numerics.dt_s", toml_float(dt)}, {"numerics.growth_dt_s", toml_float(growth)}}});
   }
   c.push_back({"damping_lighter_mass", "damping", "lighter_mass", {{"contacts.damping", "\"lighter_mass\""}}});
   if (!quick)
@@ -116,7 +114,7 @@ void keep_stable(SimConfig& c, const fs::path& scene, const Overrides& base) {
   const SceneDef s = load_scene(scene, all);
   const StabilityReport r = scene_stability(s);
   if (s.numerics.dt_s > r.bed_critical_dt_s || s.numerics.growth_step_s() > r.critical_dt_s) {
-    const std::string dt = num(0.95 * r.critical_dt_s);
+    const std::string dt = toml_float(0.95 * r.critical_dt_s);
     c.set.push_back({"numerics.dt_s", dt});
     c.set.push_back({"numerics.growth_dt_s", "0.0"});
     c.value += " (dt " + dt + " s)";
@@ -233,7 +231,7 @@ std::vector<AnalysisConfig> analysis_configs(bool quick) {
   c.push_back({"analysis_reference", "reference", "20 px/mm, 4 offsets", 20, 4, automatic, false, true});
   c.push_back({"analysis_default", "default", "10 px/mm, 2 offsets, automatic range", 10, 2, automatic, true});
   for (double s : quick ? std::vector<double>{2.5, 5} : std::vector<double>{2.5, 4, 5, 7.5, 15})
-    c.push_back({"px_per_mm_" + num(s), "render resolution", num(s) + " px/mm", s, 2, automatic});
+    c.push_back({"px_per_mm_" + toml_float(s), "render resolution", toml_float(s) + " px/mm", s, 2, automatic});
   for (int o : quick ? std::vector<int>{1, 4} : std::vector<int>{1, 3, 4})
     c.push_back({"offsets_" + std::to_string(o), "grid offsets", std::to_string(o) + " per axis", 10, o, automatic});
   analysis::FitRangeOptions all = automatic;
@@ -381,8 +379,6 @@ nlohmann::json front_by_work(const std::vector<Point>& pts) {
   return fw;
 }
 
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 // Every point as JSON, and as speed_accuracy.csv's rows into `csv`.
 nlohmann::json points_table(const std::vector<Point>& pts, std::ostringstream& csv) {
   nlohmann::json arr = nlohmann::json::array();
@@ -396,14 +392,14 @@ nlohmann::json points_table(const std::vector<Point>& pts, std::ostringstream& c
                      {"is_reference", p.is_reference}, {"failed", p.failed}, {"runs_ok", p.runs_ok}, {"runs", p.runs}};
     std::string value = p.value;
     std::replace(value.begin(), value.end(), ',', ';');
-    csv << p.group << ',' << p.name << ',' << p.knob << ',' << value << ',' << num(p.cost_s) << ','
-        << (std::isfinite(p.work) ? num(p.work) : "") << ','
-        << (std::isfinite(p.error_se) ? num(p.error_se) : "inf") << ',' << (j["on_front"].get<bool>() ? 1 : 0) << ','
+    csv << p.group << ',' << p.name << ',' << p.knob << ',' << value << ',' << toml_float(p.cost_s) << ','
+        << (std::isfinite(p.work) ? toml_float(p.work) : "") << ','
+        << (std::isfinite(p.error_se) ? toml_float(p.error_se) : "inf") << ',' << (j["on_front"].get<bool>() ? 1 : 0) << ','
         << p.is_default << ',' << p.is_reference << ',' << p.failed << ',' << p.runs_ok << ',' << p.runs;
     for (const char* q : {"tip_depth_mm", "root_length_mm", "fractal_dimension", "cap_reaction_N", "skeleton_length_mm"}) {
       csv << ',';
       if (p.z.count(q)) {
-        csv << (std::isfinite(p.z.at(q)) ? num(p.z.at(q)) : "inf");
+        csv << (std::isfinite(p.z.at(q)) ? toml_float(p.z.at(q)) : "inf");
         j["z_" + std::string(q)] = finite_or_null(p.z.at(q));
       }
     }
@@ -483,7 +479,7 @@ void run_speed_accuracy_study(const StudyOptions& o) {
   out["configs"] = points_table(pts, csv);
   write_file_atomic(o.out / "speed_accuracy.csv", csv.str());
   run_plot_script("study_speed_accuracy.py",
-                  {(o.out / "speed_accuracy.csv").string(), num(seed_noise_floor_se(4)), (o.out / "speed_accuracy_simulation_pareto.png").string(),
+                  {(o.out / "speed_accuracy.csv").string(), toml_float(seed_noise_floor_se(4)), (o.out / "speed_accuracy_simulation_pareto.png").string(),
                    (o.out / "speed_accuracy_analysis_pareto.png").string()});
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   out["wall_time_s"] = wall;

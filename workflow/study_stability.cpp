@@ -76,7 +76,7 @@ std::vector<double> scan_grid(double predicted) {
   return g;
 }
 
-std::string fmt(double v) {
+std::string with_4_digits(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.4g", v);
   return b;
@@ -104,11 +104,11 @@ nlohmann::json probe_variant(const SceneDef& bed, const Variant& v, const BedSpe
   std::fprintf(stderr, " blow-up at %.3g s (%zu probes, %.1f s)\n", s.blowup_dt_s, s.samples.size(), s.wall_time_s);
   const double ratio = s.blowup_dt_s > 0 ? s.blowup_dt_s / pred.critical_dt_s : 0.0;
   csv << v.name << ',' << damping_name(v.damping) << ',' << integrator_name(v.integrator) << ','
-      << fmt(pred.critical_dt_s) << ',' << fmt(pred.packed_dt_s) << ',' << fmt(s.stable_dt_s) << ','
-      << fmt(s.blowup_dt_s) << ',' << fmt(ratio) << ',' << s.samples.size() << ',' << fmt(s.wall_time_s) << '\n';
+      << with_4_digits(pred.critical_dt_s) << ',' << with_4_digits(pred.packed_dt_s) << ',' << with_4_digits(s.stable_dt_s) << ','
+      << with_4_digits(s.blowup_dt_s) << ',' << with_4_digits(ratio) << ',' << s.samples.size() << ',' << with_4_digits(s.wall_time_s) << '\n';
   for (const auto& p : s.samples)
-    samples << v.name << ',' << fmt(p.dt_s) << ',' << fmt(p.dt_s / pred.critical_dt_s) << ',' << (p.tripped ? 1 : 0)
-            << ',' << p.steps << ',' << fmt(p.wall_time_s) << '\n';
+    samples << v.name << ',' << with_4_digits(p.dt_s) << ',' << with_4_digits(p.dt_s / pred.critical_dt_s) << ',' << (p.tripped ? 1 : 0)
+            << ',' << p.steps << ',' << with_4_digits(p.wall_time_s) << '\n';
   return {{"variant", v.name},
           {"damping", damping_name(v.damping)},
           {"integrator", integrator_name(v.integrator)},
@@ -169,7 +169,7 @@ void run_stability_study(const StudyOptions& o) {
   write_file_atomic(o.out / "stability_probes.csv", samples.str());
   run_plot_script("study_stability.py", {(o.out / "stability.csv").string(), (o.out / "stability_probes.csv").string(),
                                          (o.out / "stability_dt_measured_vs_predicted.png").string(),
-                                         (o.out / "stability_dt_sweep.png").string(), fmt(shipped_dt)});
+                                         (o.out / "stability_dt_sweep.png").string(), with_4_digits(shipped_dt)});
 
   const auto t_sim = std::chrono::steady_clock::now();
   const nlohmann::json degradation = run_degradation_study(o.out, o.quick);
@@ -184,8 +184,8 @@ void run_stability_study(const StudyOptions& o) {
   head.push_back({{"label", "shipped dt (s)"}, {"value", shipped_dt}});
   for (const auto& v : variants) {
     head.push_back({{"label", v["variant"].get<std::string>() + ": predicted / measured blow-up dt (s)"},
-                    {"value", fmt(v["predicted_critical_dt_s"].get<double>()) + " / " +
-                                  fmt(v["measured_blowup_dt_s"].get<double>())}});
+                    {"value", with_4_digits(v["predicted_critical_dt_s"].get<double>()) + " / " +
+                                  with_4_digits(v["measured_blowup_dt_s"].get<double>())}});
   }
   for (const auto& h : degradation.value("headline", nlohmann::json::array())) head.push_back(h);
   out["headline"] = head;

@@ -13,7 +13,7 @@
 namespace rootdem::analysis {
 namespace {
 
-const cv::Size kSize(500, 800);
+const cv::Size kStemImageSize(500, 800);
 
 // Thin roots fanning out downwards from `crown`.
 void draw_roots(cv::Mat& m, cv::Point crown, int width) {
@@ -34,7 +34,7 @@ const cv::Point kCrown(250, 230);
 
 // A stem `width` px thick from `cut` down to the crown, and thin roots fanning out below it.
 cv::Mat crown_with_stem(cv::Point cut, int width) {
-  cv::Mat m = cv::Mat::zeros(kSize, CV_8UC1);
+  cv::Mat m = cv::Mat::zeros(kStemImageSize, CV_8UC1);
   cv::line(m, cut, kCrown, 255, width);
   draw_roots(m, kCrown, 3);
   return m;
@@ -58,7 +58,7 @@ double share(const cv::Mat& part, const cv::Mat& of) {
 
 TEST(CutStem, ThickRibbonAboveACrownIsFoundAndTheRootsKept) {
   for (double tilt : {0.0, 0.5, 1.0}) {  // upright, leaning, diagonal (rad from vertical, times 0.75)
-    cv::Mat stem = cv::Mat::zeros(kSize, CV_8UC1), roots = stem.clone();
+    cv::Mat stem = cv::Mat::zeros(kStemImageSize, CV_8UC1), roots = stem.clone();
     const cv::Point crown = kCrown;
     const cv::Point cut = crown + cv::Point(cvRound(170 * std::sin(0.75 * tilt)), -cvRound(170 * std::cos(0.75 * tilt)));
     cv::line(stem, cut, crown, 255, 24);
@@ -77,16 +77,16 @@ TEST(CutStem, ThickRibbonAboveACrownIsFoundAndTheRootsKept) {
 
 TEST(CutStem, StemIntoAThickerRootMassIsFound) {
   // A dense crown, thicker than the stem (hemp, cassava): the stem ends where the mask swells.
-  cv::Mat m = cv::Mat::zeros(kSize, CV_8UC1);
+  cv::Mat m = cv::Mat::zeros(kStemImageSize, CV_8UC1);
   cv::line(m, {250, 40}, {250, 220}, 255, 22);
   cv::ellipse(m, cv::Point(250, 330), cv::Size(70, 110), 0, 0, 360, 255, cv::FILLED);
   draw_roots(m, {250, 420}, 3);
   const Found f = find(m);
   EXPECT_EQ(f.count, 1);
-  EXPECT_GT(cv::countNonZero(f.stem(cv::Rect(0, 40, kSize.width, 150))), 0.85 * 22 * 150);
-  EXPECT_EQ(cv::countNonZero(f.stem(cv::Rect(0, 260, kSize.width, kSize.height - 260))), 0) << "the mass is kept";
+  EXPECT_GT(cv::countNonZero(f.stem(cv::Rect(0, 40, kStemImageSize.width, 150))), 0.85 * 22 * 150);
+  EXPECT_EQ(cv::countNonZero(f.stem(cv::Rect(0, 260, kStemImageSize.width, kStemImageSize.height - 260))), 0) << "the mass is kept";
   // Control: the same mass and roots without the stem.
-  cv::Mat mass = cv::Mat::zeros(kSize, CV_8UC1);
+  cv::Mat mass = cv::Mat::zeros(kStemImageSize, CV_8UC1);
   cv::ellipse(mass, cv::Point(250, 330), cv::Size(70, 110), 0, 0, 360, 255, cv::FILLED);
   draw_roots(mass, {250, 420}, 3);
   EXPECT_EQ(find(mass).count, 0);
@@ -97,13 +97,13 @@ TEST(CutStem, NoneWithoutAThickRibbonAtTheTop) {
   // below it), a seedling's primary root twice as thick as its laterals.
   EXPECT_EQ(find(crown_with_stem({250, 60}, 7)).count, 0);
 
-  cv::Mat lone = cv::Mat::zeros(kSize, CV_8UC1);
+  cv::Mat lone = cv::Mat::zeros(kStemImageSize, CV_8UC1);
   cv::line(lone, {250, 60}, {250, 450}, 255, 24);
   cv::line(lone, {100, 100}, {120, 500}, 255, 3);  // thin roots elsewhere set the typical radius
   cv::line(lone, {400, 100}, {380, 500}, 255, 3);
   EXPECT_EQ(find(lone).count, 0);
 
-  cv::Mat seedling = cv::Mat::zeros(kSize, CV_8UC1);
+  cv::Mat seedling = cv::Mat::zeros(kStemImageSize, CV_8UC1);
   cv::line(seedling, {250, 40}, {260, 560}, 255, 6);
   for (int y = 100; y < 500; y += 40) cv::line(seedling, {253, y}, {(y / 40) % 2 ? 380 : 120, y + 60}, 255, 3);
   EXPECT_EQ(find(seedling).count, 0);
@@ -117,7 +117,7 @@ TEST(CutStem, NoneWithoutAThickRibbonAtTheTop) {
 
 TEST(CutStem, FoundWhenARootOfTheCrownReachesTheImagesEdge) {
   cv::Mat m = crown_with_stem({250, 60}, 24);
-  cv::line(m, kCrown, {kSize.width - 1, 300}, 255, 3);  // one root runs off the right edge
+  cv::line(m, kCrown, {kStemImageSize.width - 1, 300}, 255, 3);  // one root runs off the right edge
   EXPECT_EQ(find(m).count, 1);
 }
 

@@ -13,6 +13,7 @@ namespace rootdem {
 
 namespace fs = std::filesystem;
 using test::run_rootdem;
+using test::with;
 
 namespace {
 
@@ -25,11 +26,6 @@ std::vector<std::string> tiny_report(const fs::path& out, const fs::path& beds, 
           "--probes", "1mm_mu0.025",
           "--set", "soil.count=600", "--set", "box.generation_height_mm=70.0", "--set", "consolidation.duration_s=0.12",
           "--set", "root.n0_y_mm=22.0", "--set", "growth.duration_s=0.04", "--set", "output.times_s=[0.0, 0.02, 0.04]"};
-}
-
-std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& extra) {
-  args.insert(args.end(), extra.begin(), extra.end());
-  return args;
 }
 
 nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(test::read_bytes(p)); }

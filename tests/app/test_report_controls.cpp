@@ -14,6 +14,7 @@ namespace rootdem {
 
 namespace fs = std::filesystem;
 using test::run_rootdem;
+using test::with;
 
 namespace {
 
@@ -34,11 +35,6 @@ std::vector<std::string> controls_report(const fs::path& out, const std::string&
           "--set", "soil.count=2400", "--set", "box.height_mm=120.0", "--set", "box.generation_height_mm=240.0",
           "--set", "consolidation.duration_s=0.4", "--set", "root.n0_y_mm=90.0",
           "--set", "growth.duration_s=0.16", "--set", "output.times_s=[0.0, 0.16]"};
-}
-
-std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& extra) {
-  args.insert(args.end(), extra.begin(), extra.end());
-  return args;
 }
 
 struct Verdict {

@@ -27,7 +27,7 @@ std::string quoted(const fs::path& p) {
 }
 
 using Result = test::CommandResult;
-Result run_rootdem(const std::string& args) { return test::run_rootdem_shell(args); }
+Result run_shell(const std::string& args) { return test::run_rootdem_shell(args); }
 
 
 // Contacts between each disk and the next one, forces rising along the list, as a stand-in for
@@ -74,7 +74,7 @@ TEST(RenderCommand, RerendersSavedSnapshots) {
   TempDir tmp("cmd_render");
   make_run(tmp.path() / "run");
   const fs::path out = tmp.path() / "out";
-  const Result r = run_rootdem("render " + quoted(tmp.path() / "run") + " --out " + quoted(out) +
+  const Result r = run_shell("render " + quoted(tmp.path() / "run") + " --out " + quoted(out) +
                                " --scale-px-per-mm 4 --view both --scale-bar --frame --movie");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* name : {"t0.0000s_0.0h_photo.png", "t0.0500s_45.2h_mask.png", "t0.1000s_90.5h_photo.png",
@@ -92,7 +92,7 @@ TEST(RenderCommand, RerendersSavedSnapshots) {
 TEST(RenderCommand, MaskOnly) {
   TempDir tmp("cmd_render_mask");
   make_run(tmp.path() / "run");
-  const Result r = run_rootdem("render " + quoted(tmp.path() / "run") + " --out " + quoted(tmp.path() / "out") +
+  const Result r = run_shell("render " + quoted(tmp.path() / "run") + " --out " + quoted(tmp.path() / "out") +
                                " --view mask --scale-px-per-mm 2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(tmp.path() / "out" / "t0.0500s_45.2h_mask.png"));
@@ -110,7 +110,7 @@ TEST(RenderCommand, ForceViewFramesWithOneScaleForTheRun) {
   TempDir tmp("cmd_render_forces");
   make_run(tmp.path() / "run", 30, true);
   const fs::path out = tmp.path() / "out";
-  const Result r = run_rootdem("render " + quoted(tmp.path() / "run") + " --out " + quoted(out) +
+  const Result r = run_shell("render " + quoted(tmp.path() / "run") + " --out " + quoted(out) +
                                " --view forces --scale-px-per-mm 4");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* name : {"t0.0000s_0.0h_forces.png", "t0.1000s_90.5h_forces.png"})
@@ -121,14 +121,14 @@ TEST(RenderCommand, ForceViewFramesWithOneScaleForTheRun) {
   // Forces 0 … 0.099 N in equal shares: the 99th percentile 0.099 N, rounded up to 0.1 N.
   EXPECT_NEAR(j.at("forces").at("force_scale_N").get<double>(), 0.1, 1e-12);
   EXPECT_EQ(j.at("frames").at(0).at("forces").get<std::string>(), "t0.0000s_0.0h_forces.png");
-  const Result fixed = run_rootdem("render " + quoted(tmp.path() / "run") + " --out " + quoted(tmp.path() / "out2") +
+  const Result fixed = run_shell("render " + quoted(tmp.path() / "run") + " --out " + quoted(tmp.path() / "out2") +
                                    " --view forces --scale-px-per-mm 1 --force-scale-N 0.5 --colour-map cividis");
   ASSERT_EQ(fixed.exit_code, 0) << fixed.output;
   std::ifstream in2(tmp.path() / "out2" / "render.json");
   EXPECT_EQ(nlohmann::json::parse(in2).at("forces").at("force_scale_N").get<double>(), 0.5);
   const std::string base = "render " + quoted(tmp.path() / "run") + " --out " + quoted(tmp.path() / "bad") + " --view forces";
-  expect_one_line_error(run_rootdem(base + " --force-scale-N -1"), "allowed (0, 1e+06] N");
-  expect_one_line_error(run_rootdem(base + " --colour-map jet"), "allowed viridis or cividis");
+  expect_one_line_error(run_shell(base + " --force-scale-N -1"), "allowed (0, 1e+06] N");
+  expect_one_line_error(run_shell(base + " --colour-map jet"), "allowed viridis or cividis");
   EXPECT_FALSE(has_png(tmp.path() / "bad"));
 }
 
@@ -138,9 +138,9 @@ TEST(RenderCommand, ForceViewOfVersion1SnapshotsIsAClearError) {
   fs::copy_file(fs::path(ROOTDEM_SOURCE_DIR) / "tests/render/data/snapshot_v1.snap",
                 tmp.path() / "run" / "snapshots" / "old.snap");
   const std::string base = "render " + quoted(tmp.path() / "run") + " --out " + quoted(tmp.path() / "out");
-  expect_one_line_error(run_rootdem(base + " --view forces"), "has no contact forces");
+  expect_one_line_error(run_shell(base + " --view forces"), "has no contact forces");
   EXPECT_FALSE(has_png(tmp.path() / "out"));
-  const Result photo = run_rootdem(base + " --view photo --scale-px-per-mm 4");
+  const Result photo = run_shell(base + " --view photo --scale-px-per-mm 4");
   EXPECT_EQ(photo.exit_code, 0) << photo.output << " (old snapshots still render as photos)";
 }
 
@@ -149,19 +149,19 @@ TEST(ExportCommand, WritesTheFormatAskedFor) {
   TempDir tmp("cmd_export");
   make_run(tmp.path() / "run", 30, true);
   const std::string run = "export " + quoted(tmp.path() / "run");
-  const Result vtp = run_rootdem(run + " --format vtp --time 0.05 --out " + quoted(tmp.path() / "vtp"));
+  const Result vtp = run_shell(run + " --format vtp --time 0.05 --out " + quoted(tmp.path() / "vtp"));
   ASSERT_EQ(vtp.exit_code, 0) << vtp.output;
   EXPECT_TRUE(fs::exists(tmp.path() / "vtp" / "t0.0500s_45.2h.vtp")) << vtp.output;
   EXPECT_TRUE(fs::exists(tmp.path() / "vtp" / "run.pvd")) << vtp.output;
   EXPECT_FALSE(fs::exists(tmp.path() / "vtp" / "t0.0000s_0.0h.vtp"));
-  expect_one_line_error(run_rootdem(run + " --format xyz --out " + quoted(tmp.path() / "x")),
+  expect_one_line_error(run_shell(run + " --format xyz --out " + quoted(tmp.path() / "x")),
                         "allowed vtp, lammps-data or csv");
   EXPECT_FALSE(fs::exists(tmp.path() / "x"));
 }
 
 TEST(RenderCommand, MissingRunDirIsAClearError) {
   TempDir tmp("cmd_render_bad");
-  const Result r = run_rootdem("render " + quoted(tmp.path() / "nope") + " --out " + quoted(tmp.path() / "out"));
+  const Result r = run_shell("render " + quoted(tmp.path() / "nope") + " --out " + quoted(tmp.path() / "out"));
   expect_one_line_error(r, "no snapshots/ folder");
   EXPECT_FALSE(has_png(tmp.path() / "out"));
 }
@@ -169,7 +169,7 @@ TEST(RenderCommand, MissingRunDirIsAClearError) {
 TEST(RenderCommand, EmptySnapshotsFolderIsAClearError) {
   TempDir tmp("cmd_render_empty");
   fs::create_directories(tmp.path() / "run" / "snapshots");
-  const Result r = run_rootdem("render " + quoted(tmp.path() / "run") + " --out " + quoted(tmp.path() / "out"));
+  const Result r = run_shell("render " + quoted(tmp.path() / "run") + " --out " + quoted(tmp.path() / "out"));
   expect_one_line_error(r, "no .snap files");
 }
 
@@ -177,7 +177,7 @@ TEST(RenderCommand, CorruptSnapshotIsAClearError) {
   TempDir tmp("cmd_render_corrupt");
   make_run(tmp.path() / "run");
   std::ofstream(tmp.path() / "run" / "snapshots" / "snap_1.snap", std::ios::trunc) << "garbage";
-  const Result r = run_rootdem("render " + quoted(tmp.path() / "run") + " --out " + quoted(tmp.path() / "out"));
+  const Result r = run_shell("render " + quoted(tmp.path() / "run") + " --out " + quoted(tmp.path() / "out"));
   expect_one_line_error(r, "snap_1.snap");
   EXPECT_FALSE(has_png(tmp.path() / "out"));
 }
@@ -187,16 +187,16 @@ TEST(RenderCommand, BadScalesAreRefusedBeforeWriting) {
   make_run(tmp.path() / "run");
   const std::string base = "render " + quoted(tmp.path() / "run") + " --out " + quoted(tmp.path() / "out");
   // Every out-of-range value is covered by ImageGeometry tests; here the command's path to them.
-  expect_one_line_error(run_rootdem(base + " --scale-px-per-mm 0"), "allowed 0.5-50 px/mm");
-  expect_one_line_error(run_rootdem(base + " --scale-px-per-mm 60"), "allowed 0.5-50 px/mm");
-  expect_one_line_error(run_rootdem(base + " --view sideways"), "allowed photo, mask, both or forces");
+  expect_one_line_error(run_shell(base + " --scale-px-per-mm 0"), "allowed 0.5-50 px/mm");
+  expect_one_line_error(run_shell(base + " --scale-px-per-mm 60"), "allowed 0.5-50 px/mm");
+  expect_one_line_error(run_shell(base + " --view sideways"), "allowed photo, mask, both or forces");
   EXPECT_FALSE(has_png(tmp.path() / "out"));
 }
 
 TEST(RenderCommand, ImageTooLargeForTheBoxIsRefusedBeforeWriting) {
   TempDir tmp("cmd_render_big");
   make_run(tmp.path() / "run", 400);  // 400 mm at 45 px/mm: 18000 px wide
-  const Result r = run_rootdem("render " + quoted(tmp.path() / "run") + " --out " + quoted(tmp.path() / "out") +
+  const Result r = run_shell("render " + quoted(tmp.path() / "run") + " --out " + quoted(tmp.path() / "out") +
                                " --scale-px-per-mm 45");
   expect_one_line_error(r, "16384 px a side");
   EXPECT_FALSE(has_png(tmp.path() / "out"));
@@ -211,7 +211,7 @@ namespace {
 TEST(BenchRenderCommand, SmokeRunWritesJson) {
   TempDir tmp("bench_render");
   const fs::path json = tmp.path() / "bench.json";
-  const Result r = run_rootdem("bench-render --frames 3 --warmup-frames 1 --encode-frames 1 --scale-px-per-mm 1 --out " +
+  const Result r = run_shell("bench-render --frames 3 --warmup-frames 1 --encode-frames 1 --scale-px-per-mm 1 --out " +
                                quoted(json));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(json);
@@ -221,7 +221,7 @@ TEST(BenchRenderCommand, SmokeRunWritesJson) {
   EXPECT_EQ(j.at("height_px").get<int>(), 250);
   EXPECT_GT(j.at("photo_ms").at("median").get<double>(), 0);
   EXPECT_EQ(j.at("rss_series_mb").size(), 2u);
-  expect_one_line_error(run_rootdem("bench-render --frames 0"), "allowed 1-100000");
+  expect_one_line_error(run_shell("bench-render --frames 0"), "allowed 1-100000");
 }
 
 }  // namespace

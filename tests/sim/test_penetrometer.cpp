@@ -21,7 +21,7 @@ PenetrometerDef probe_1mm(ProbeTip tip) {
   return d;
 }
 
-std::string error_of(const std::string& text) {
+std::string probe_error_of(const std::string& text) {
   try {
     parse_scene_text(text, "bad.toml", {});
   } catch (const InputError& e) {
@@ -105,12 +105,12 @@ TEST(PenetrometerScene, KindProbeAndControlsAreRead) {
 }
 
 TEST(PenetrometerScene, BadProbeKeysAreRefused) {
-  EXPECT_NE(error_of("[scene]\nkind = \"cone\"\n").find("allowed \"root\", \"penetrometer\""), std::string::npos);
-  EXPECT_NE(error_of("[penetrometer]\ndiameter_mm = 0.0\n").find("diameter_mm"), std::string::npos);
-  EXPECT_NE(error_of("[penetrometer]\ntip = \"round\"\n").find("\"cone\", \"flat\""), std::string::npos);
-  EXPECT_NE(error_of("[penetrometer]\nspeed_mm_s = -1.0\n").find("speed_mm_s"), std::string::npos);
-  EXPECT_NE(error_of("[penetrometer]\nwidth_mm = 1.0\n").find("unknown key 'width_mm'"), std::string::npos);
-  EXPECT_NE(error_of("[controls]\ngravity = false\n").find("unknown key 'gravity'"), std::string::npos);
+  EXPECT_NE(probe_error_of("[scene]\nkind = \"cone\"\n").find("allowed \"root\", \"penetrometer\""), std::string::npos);
+  EXPECT_NE(probe_error_of("[penetrometer]\ndiameter_mm = 0.0\n").find("diameter_mm"), std::string::npos);
+  EXPECT_NE(probe_error_of("[penetrometer]\ntip = \"round\"\n").find("\"cone\", \"flat\""), std::string::npos);
+  EXPECT_NE(probe_error_of("[penetrometer]\nspeed_mm_s = -1.0\n").find("speed_mm_s"), std::string::npos);
+  EXPECT_NE(probe_error_of("[penetrometer]\nwidth_mm = 1.0\n").find("unknown key 'width_mm'"), std::string::npos);
+  EXPECT_NE(probe_error_of("[controls]\ngravity = false\n").find("unknown key 'gravity'"), std::string::npos);
 }
 
 }  // namespace rootdem

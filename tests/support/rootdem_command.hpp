@@ -26,6 +26,11 @@ SeparateOutputs run_rootdem_separately(const std::vector<std::string>& args);
 // Starts rootdem in the background; returns its pid.
 int start_rootdem(const std::vector<std::string>& args, const std::filesystem::path& log,
                   const std::vector<std::string>& env = {});
+// `args` followed by `extra`: a command line and its variant's options.
+inline std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& extra) {
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
 // A file of the source tree, e.g. source_path("tests/scenes/tiny.toml").
 std::filesystem::path source_path(const std::string& relative);
 

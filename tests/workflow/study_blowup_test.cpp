@@ -31,7 +31,7 @@ double predicted(const SceneDef& s) { return predict_stability(s, build_species_
 TEST(BlowupProbe, BelowTheCriticalStepTheGuardStaysSilent) {
   SceneDef s = small_bed();
   s.numerics.dt_s = 0.5 * predicted(s);
-  const ProbeResult r = probe_drop(s, 0.08);
+  const DropResult r = probe_drop(s, 0.08);
   EXPECT_FALSE(r.tripped) << r.message;
   EXPECT_GT(r.steps, 1000u);
 }
@@ -39,7 +39,7 @@ TEST(BlowupProbe, BelowTheCriticalStepTheGuardStaysSilent) {
 TEST(BlowupProbe, PastTheCriticalStepTheGuardTrips) {
   SceneDef s = small_bed();
   s.numerics.dt_s = 2.5 * predicted(s);
-  const ProbeResult r = probe_drop(s, 0.08);
+  const DropResult r = probe_drop(s, 0.08);
   EXPECT_TRUE(r.tripped);
   EXPECT_NE(r.message.find("step "), std::string::npos) << r.message;
 }
