@@ -1,6 +1,6 @@
 #pragma once
-// The value of a measure that could not be taken (too few points, no root): written as null to
-// JSON and as an empty cell to CSV, never as a number.
+// The value of a measure that could not be taken (too few points, no root); `finite_or_null`
+// (common/json.hpp) writes it to JSON as null.
 #include <limits>
 
 namespace rootdem::workflow {
