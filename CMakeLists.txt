@@ -15,8 +15,9 @@ option(ROOTDEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(ROOTDEM_FUZZ "Build the libFuzzer harnesses with clang (ASan + UBSan)" OFF)
 option(ROOTDEM_WITH_MPI "Build the MPI sweep backend when MPI is found" ON)
 # Unity builds compile a target's sources in batches of eight, one translation unit each: the
-# sanitizer build spends most of its time instrumenting the same inline functions of header-only
-# libraries (CLI11, toml++, nlohmann/json, OpenCV's Mat) once per file, and a batch does that once.
+# sanitizer build spent most of its time instrumenting the same inline code of the header-only
+# libraries (CLI11, toml++, nlohmann/json) and of OpenCV's headers once per file; a batch does it
+# once.
 option(ROOTDEM_UNITY_BUILD "Compile each target's sources in batches (unity build)" ON)
 set(CMAKE_UNITY_BUILD ${ROOTDEM_UNITY_BUILD})
 set(ROOTDEM_ARCH "x86-64-v3" CACHE STRING "Target ISA level passed to -march (empty: compiler default)")
@@ -98,9 +99,9 @@ if(ROOTDEM_FUZZ)
 endif()
 add_subdirectory(render)
 add_subdirectory(analysis)
-# The optimised build compiles the simulator and the image analysis file by file, as their
-# benchmark figures were measured: batching lets the optimiser inline across files and so changes
-# the hot loops' code. The sanitizer build batches them too.
+# The Release build (what users run and the benchmarks measure) compiles the simulator and the
+# image analysis file by file, as their benchmark figures were measured: batching lets the
+# optimiser inline across files and so changes the hot loops' code. Other build types batch them.
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   set_target_properties(rootdem_sim rootdem_analysis PROPERTIES UNITY_BUILD OFF)
 endif()

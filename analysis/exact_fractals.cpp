@@ -10,10 +10,6 @@
 
 namespace rootdem::analysis::testing {
 
-namespace {
-
-}  // namespace
-
 cv::Mat straight_line(int size, double angle_deg) {
   cv::Mat img = cv::Mat::zeros(size, size, CV_8UC1);
   const double a = angle_deg * std::numbers::pi / 180.0;

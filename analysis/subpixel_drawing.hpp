@@ -1,6 +1,7 @@
 #pragma once
 // OpenCV's drawing functions take vertices in fixed point (their `shift` argument): with 8
-// fractional bits, shapes built from sub-pixel vertices (the exact fractals) are drawn exactly.
+// fractional bits a sub-pixel vertex (of the exact fractals) is rounded to 1/256 px, not to a
+// whole pixel.
 #include <cmath>
 #include <opencv2/core/types.hpp>
 

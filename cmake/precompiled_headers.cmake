@@ -2,8 +2,8 @@
 # ASan + UBSan), and most of a test file's compile time is spent parsing GoogleTest, OpenCV and
 # nlohmann/json, the same text in every file. One precompiled header serves every GoogleTest
 # executable of a build (REUSE_FROM), and the libraries that parse OpenCV and JSON in most of their
-# files get one each. ROOTDEM_PCH=OFF builds without them (to check that every file still includes
-# what it uses).
+# files get one each. ROOTDEM_PCH=OFF with ROOTDEM_UNITY_BUILD=OFF builds without them and
+# file by file (to check that every file still includes what it uses).
 option(ROOTDEM_PCH "Precompile the heavy third-party headers (build time only; no result changes)" ON)
 
 set(ROOTDEM_PCH_STD_HEADERS <algorithm> <cmath> <cstdint> <filesystem> <fstream> <map> <sstream> <string> <vector>)

@@ -136,8 +136,4 @@ SpeciesTable build_species_table(const SceneDef& scene) {
   return table;
 }
 
-double disk_mass_kg(double radius_m, double density_kg_m3, double thickness_m) {
-  return density_kg_m3 * std::numbers::pi * radius_m * radius_m * thickness_m;
-}
-
 }  // namespace rootdem

@@ -3,6 +3,7 @@
 // root) and a size class. All contact parameters are resolved per ordered species pair once, so the
 // force kernel does one table look-up per contact and no mass arithmetic.
 #include <cstdint>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -80,6 +81,8 @@ struct Partner {
 double layer_stiffness_factor(const SceneDef& scene, const Partner& a, const Partner& b);
 
 // Mass of a disk element: a cylinder of the box's thickness (the 2D model's out-of-plane depth).
-double disk_mass_kg(double radius_m, double density_kg_m3, double thickness_m);
+inline double disk_mass_kg(double radius_m, double density_kg_m3, double thickness_m) {
+  return density_kg_m3 * std::numbers::pi * radius_m * radius_m * thickness_m;
+}
 
 }  // namespace rootdem

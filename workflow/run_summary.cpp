@@ -29,11 +29,6 @@ std::optional<nlohmann::json> read_summary(const std::filesystem::path& run_dir)
   }
 }
 
-namespace {
-
-// JSON has no NaN: a value that could not be measured is null.
-}  // namespace
-
 void write_summary(const std::filesystem::path& run_dir, const Simulation& sim, const StabilityReport& stability,
                    RunFrames& frames, const RunStatus& status, std::chrono::steady_clock::duration wall) {
   const SceneDef& scene = sim.scene();

@@ -102,8 +102,6 @@ std::vector<double> column(const Point& p, double RunResult::*field) {
   return v;
 }
 
-nlohmann::json finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 // One EI point: its sweep (growth step kept within 80 % of the predicted limit), its runs read back.
 Point run_point(double ei, double kn, double mean_d, const Scale& sc, const fs::path& scene_path, const StudyOptions& o) {
   Point p;
@@ -181,14 +179,14 @@ void tabulate_points(const std::vector<Point>& points, PointTables& t) {
 nlohmann::json exponential_fit_json(const ExponentialFit& fit, double kn, double mean_d) {
   return {{"model", "tip_force = F_flexible + (F_stiff - F_flexible) exp(-eta / eta_c), weighted least squares"},
           {"ok", fit.ok},
-          {"F_stiff_N", finite(fit.f_stiff)},
-          {"F_stiff_ci95_N", {finite(fit.f_stiff_low), finite(fit.f_stiff_high)}},
-          {"F_flexible_N", finite(fit.f_flexible)},
-          {"F_flexible_ci95_N", {finite(fit.f_flexible_low), finite(fit.f_flexible_high)}},
-          {"eta_c", finite(fit.eta_c)},
-          {"eta_c_ci95", {finite(fit.eta_c_low), finite(fit.eta_c_high)}},
-          {"EI_c_N_m2", finite(kn * mean_d * mean_d * mean_d / fit.eta_c)},
-          {"r_squared", finite(fit.r_squared)}};
+          {"F_stiff_N", finite_or_null(fit.f_stiff)},
+          {"F_stiff_ci95_N", {finite_or_null(fit.f_stiff_low), finite_or_null(fit.f_stiff_high)}},
+          {"F_flexible_N", finite_or_null(fit.f_flexible)},
+          {"F_flexible_ci95_N", {finite_or_null(fit.f_flexible_low), finite_or_null(fit.f_flexible_high)}},
+          {"eta_c", finite_or_null(fit.eta_c)},
+          {"eta_c_ci95", {finite_or_null(fit.eta_c_low), finite_or_null(fit.eta_c_high)}},
+          {"EI_c_N_m2", finite_or_null(kn * mean_d * mean_d * mean_d / fit.eta_c)},
+          {"r_squared", finite_or_null(fit.r_squared)}};
 }
 
 }  // namespace
@@ -225,8 +223,8 @@ void run_flexibility_study(const StudyOptions& o) {
   out["tip_force_definition"] = "time mean of the soil's reaction on the cap along the elongation direction (cap_reaction_mean_N)";
   out["points"] = t.points;
   out["exponential_fit"] = exponential_fit_json(fit, kn, mean_d);
-  out["power_law_fit"] = {{"model", "tip_force = C eta^b"}, {"ok", power.ok}, {"exponent", finite(power.exponent)},
-                          {"r_squared", finite(power.r_squared)}};
+  out["power_law_fit"] = {{"model", "tip_force = C eta^b"}, {"ok", power.ok}, {"exponent", finite_or_null(power.exponent)},
+                          {"r_squared", finite_or_null(power.r_squared)}};
   out["drive"] = {{"max_push_N", max_drive_N},
                   {"largest_run_mean_tip_force_N", t.highest_force},
                   {"largest_point_mean_fraction_at_max_stiffness", t.worst_max_fraction},
