@@ -24,8 +24,8 @@ cv::Mat straight_line(int size, double angle_deg) {
 cv::Mat circle_outline(int size) {
   cv::Mat img = cv::Mat::zeros(size, size, CV_8UC1);
   const double c = 0.5 * (size - 1);
-  cv::circle(img, subpixel_point(c, c), static_cast<int>(std::lround(0.45 * size * kSubpixelScale)), 255, 1,
-             cv::LINE_8, kSubpixelShift);
+  cv::circle(img, subpixel_point(c, c), static_cast<int>(std::lround(0.45 * size * kSubpixelScale)), 255, 1, cv::LINE_8,
+             kSubpixelShift);
   return img;
 }
 

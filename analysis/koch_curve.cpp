@@ -1,9 +1,10 @@
 #include "analysis/koch_curve.hpp"
-#include "analysis/subpixel_drawing.hpp"
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <vector>
+
+#include "analysis/subpixel_drawing.hpp"
 
 namespace rootdem::analysis {
 

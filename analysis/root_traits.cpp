@@ -83,8 +83,10 @@ RootTraits measure_traits(const cv::Mat& mask, const cv::Mat& skeleton, const cv
         diameters.push_back(d);
         double links = 0;
         links += is_set(skeleton, x + 1, y) + is_set(skeleton, x, y + 1);
-        if (is_set(skeleton, x + 1, y + 1) && !is_set(skeleton, x + 1, y) && !is_set(skeleton, x, y + 1)) links += std::sqrt(2.0);
-        if (is_set(skeleton, x - 1, y + 1) && !is_set(skeleton, x - 1, y) && !is_set(skeleton, x, y + 1)) links += std::sqrt(2.0);
+        if (is_set(skeleton, x + 1, y + 1) && !is_set(skeleton, x + 1, y) && !is_set(skeleton, x, y + 1))
+          links += std::sqrt(2.0);
+        if (is_set(skeleton, x - 1, y + 1) && !is_set(skeleton, x - 1, y) && !is_set(skeleton, x, y + 1))
+          links += std::sqrt(2.0);
         raw += links;
         const double r = 0.5 * d;
         volume += CV_PI * r * r * links;

@@ -19,7 +19,8 @@ int crossing_number(const cv::Mat& s, int x, int y) {
   int transitions = 0;
   for (int i = 0; i < 8; ++i) {
     const bool a = is_set(s, x + kRingDx[static_cast<std::size_t>(i)], y + kRingDy[static_cast<std::size_t>(i)]);
-    const bool b = is_set(s, x + kRingDx[static_cast<std::size_t>((i + 1) % 8)], y + kRingDy[static_cast<std::size_t>((i + 1) % 8)]);
+    const bool b = is_set(s, x + kRingDx[static_cast<std::size_t>((i + 1) % 8)],
+                          y + kRingDy[static_cast<std::size_t>((i + 1) % 8)]);
     transitions += !a && b;
   }
   return transitions;
@@ -123,7 +124,8 @@ void remove_staircase_corners(cv::Mat& s) {
       const bool n = is_set(s, x, y - 1), e = is_set(s, x + 1, y), so = is_set(s, x, y + 1), w = is_set(s, x - 1, y);
       if (!((n && e) || (e && so) || (so && w) || (w && n))) continue;
       int neighbours = 0;
-      for (int i = 0; i < 8; ++i) neighbours += is_set(s, x + kRingDx[static_cast<std::size_t>(i)], y + kRingDy[static_cast<std::size_t>(i)]);
+      for (int i = 0; i < 8; ++i)
+        neighbours += is_set(s, x + kRingDx[static_cast<std::size_t>(i)], y + kRingDy[static_cast<std::size_t>(i)]);
       // A simple pixel that is not a tip: removing it neither cuts the line nor shortens it.
       if (neighbours >= 2 && yokoi_8(s, x, y) == 1) row[x] = 0;
     }

@@ -20,6 +20,8 @@
 namespace rootdem {
 
 // A measure as JSON: null where it could not be taken (JSON has no NaN).
-inline nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+inline nlohmann::json finite_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
 
 }  // namespace rootdem

@@ -40,7 +40,8 @@ float unit(std::uint32_t bits) { return static_cast<float>(bits & 0xffffU) / 655
 
 DiskTint photo_tint(const SnapshotDisk& disk, std::size_t index) {
   if (disk.kind == DiskKind::Root)
-    return {unit_to_byte(kRootColour.r), unit_to_byte(kRootColour.g), unit_to_byte(kRootColour.b), unit_to_byte(kRootRimDarkening)};
+    return {unit_to_byte(kRootColour.r), unit_to_byte(kRootColour.g), unit_to_byte(kRootColour.b),
+            unit_to_byte(kRootRimDarkening)};
   const Rgb base = kLayerBase[std::min<std::size_t>(disk.layer, kLayerBase.size() - 1)];
   const float gain = kSizeClassGain[std::min<std::size_t>(disk.size_class, kSizeClassGain.size() - 1)];
   const std::uint32_t h = mix32(static_cast<std::uint32_t>(index) ^ 0x9e3779b9U);

@@ -1,5 +1,4 @@
 #include "workflow/analysis_bench.hpp"
-#include "workflow/elapsed.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -20,6 +19,7 @@
 #include "analysis/skeleton_metrics.hpp"
 #include "common/error.hpp"
 #include "common/program_paths.hpp"
+#include "workflow/elapsed.hpp"
 #include "workflow/machine_info.hpp"
 #include "workflow/memory_reuse.hpp"
 #include "workflow/sample_stats.hpp"

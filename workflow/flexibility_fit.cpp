@@ -1,5 +1,4 @@
 #include "workflow/flexibility_fit.hpp"
-#include "workflow/not_a_number.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,6 +6,8 @@
 
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_fit.h>
+
+#include "workflow/not_a_number.hpp"
 
 namespace rootdem::workflow {
 

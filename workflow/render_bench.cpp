@@ -1,5 +1,4 @@
 #include "workflow/render_bench.hpp"
-#include "workflow/elapsed.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -15,6 +14,7 @@
 #include "render/png_file.hpp"
 #include "render/synthetic_bed.hpp"
 #include "sim/snapshot_io.hpp"
+#include "workflow/elapsed.hpp"
 #include "workflow/machine_info.hpp"
 #include "workflow/sample_stats.hpp"
 

@@ -148,10 +148,11 @@ void write_checks(std::ostringstream& h, const json& r) {
     h << "</table>\n";
     if (p.contains("ratio_to_cap_reaction")) {
       const json& q = get(p, "ratio_to_cap_reaction");
-      h << "<p>Resistance of the standard probe over the root's cap reaction, per bed, mean over " << num(get(q, "from_depth_mm"), 0)
-        << "–" << num(get(q, "to_depth_mm"), 0) << " mm: " << mean_ci_text(get(q, "stats"), 2) << "; for real roots "
-        << num(item(get(q, "literature_range"), 0), 0) << "–" << num(item(get(q, "literature_range"), 1), 0) << " (" << esc(value_or(q, "literature", ""))
-        << ").</p>\n";
+      h << "<p>Resistance of the standard probe over the root's cap reaction, per bed, mean over "
+        << num(get(q, "from_depth_mm"), 0) << "–" << num(get(q, "to_depth_mm"), 0)
+        << " mm: " << mean_ci_text(get(q, "stats"), 2) << "; for real roots "
+        << num(item(get(q, "literature_range"), 0), 0) << "–" << num(item(get(q, "literature_range"), 1), 0) << " ("
+        << esc(value_or(q, "literature", "")) << ").</p>\n";
     }
   }
   if (r.contains("photo_pipeline_vs_mask") && !get(get(r, "photo_pipeline_vs_mask"), "runs").empty()) {
@@ -188,9 +189,11 @@ void write_dimensions(std::ostringstream& h, const json& r) {
       for (const auto& run : get(e, "runs")) reused += value_or(run, "reused", false) ? 1 : 0;
       h << "<tr><td>" << esc(it.key()) << "</td><td>" << value_or(e, "finished", 0) << " of " << get(e, "runs").size()
         << " finished (" << reused << " reused)</td><td>" << mean_ci_text(get(s, "root_length_mm"), 1) << "</td><td>"
-        << mean_ci_text(get(s, "tip_depth_mm"), 1) << "</td><td>" << mean_ci_text(get(s, "tip_depth_at_0.20s_mm"), 1) << "</td><td>"
-        << mean_ci_text(get(s, "tortuosity_top"), 3) << " / " << mean_ci_text(get(s, "tortuosity_bottom"), 3) << "</td><td>"
-        << mean_ci_text(get(s, "cap_reaction_depth_slope_N_per_mm"), 6) << "</td><td>" << num(get(e, "wall_time_s"), 0) << "</td></tr>\n";
+        << mean_ci_text(get(s, "tip_depth_mm"), 1) << "</td><td>" << mean_ci_text(get(s, "tip_depth_at_0.20s_mm"), 1)
+        << "</td><td>" << mean_ci_text(get(s, "tortuosity_top"), 3) << " / "
+        << mean_ci_text(get(s, "tortuosity_bottom"), 3) << "</td><td>"
+        << mean_ci_text(get(s, "cap_reaction_depth_slope_N_per_mm"), 6) << "</td><td>" << num(get(e, "wall_time_s"), 0)
+        << "</td></tr>\n";
     }
     h << "</table>\n<p>Each run's files (summary.json, timeseries.csv, root.csv, root.rsml, frames/) are in "
          "<code>ensembles/&lt;case&gt;/runs/&lt;id&gt;/</code>; <code>ensembles/&lt;case&gt;/sweep.csv</code> tabulates them.</p>\n";

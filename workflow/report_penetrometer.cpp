@@ -1,11 +1,11 @@
 #include "workflow/report_penetrometer.hpp"
-#include "workflow/printf_number.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "sim/penetrometer_io.hpp"
+#include "workflow/printf_number.hpp"
 
 namespace rootdem::workflow {
 
@@ -35,8 +35,7 @@ std::vector<ProbeVariant> penetrometer_study() {
 }
 
 std::vector<std::string> probe_overrides(const ProbeVariant& v, double speed_mm_s, double max_depth_mm) {
-  return {"scene.kind=\"penetrometer\"",
-          "penetrometer.diameter_mm=" + printf_number("%g", v.diameter_mm),
+  return {"scene.kind=\"penetrometer\"", "penetrometer.diameter_mm=" + printf_number("%g", v.diameter_mm),
           "penetrometer.mu=" + printf_number("%g", v.mu),
           "penetrometer.speed_mm_s=" + printf_number("%g", speed_mm_s * v.speed_factor),
           "penetrometer.max_depth_mm=" + printf_number("%g", max_depth_mm * v.depth_factor)};
@@ -111,8 +110,9 @@ ProbeResult probe_result(const ProbeVariant& v, double speed_mm_s, const Ensembl
 Check probe_trend_check(const ProbeResult& p) {
   Check c = ci_above("penetrometer_" + p.variant.name + "_resistance_rises_with_depth", CheckKind::validation,
                      "per-run least-squares slope of the probe's tip resistance against depth from " +
-                         printf_number("%g", penetration_fit_start_mm(p.variant.diameter_mm)) + " mm down (" + p.variant.label + ", " +
-                         printf_number("%.0f", p.speed_mm_s) + " mm/s), N/mm; the 95 % CI of the mean slope must lie above 0 "
+                         printf_number("%g", penetration_fit_start_mm(p.variant.diameter_mm)) + " mm down (" +
+                         p.variant.label + ", " + printf_number("%.0f", p.speed_mm_s) +
+                         " mm/s), N/mm; the 95 % CI of the mean slope must lie above 0 "
                          "(a penetrometer's resistance grows with depth past a short transient)",
                      mean_ci(p.slopes_N_per_mm), 0.0);
   c.negative_control = kControlPenetrometerTrend;
@@ -136,11 +136,12 @@ Check stall_prediction_check(const ForceDepth& reach, double curve_max_mm, const
       const double s = *r.first_stall_depth_mm;
       const bool near_floor = s > r.floor_depth_mm - 5.0;
       const bool weaker = reach.earliest_mm ? s < *reach.earliest_mm : s <= curve_max_mm;
-      if (weaker && !near_floor) why = "stalled at " + printf_number("%.1f", s) + " mm, where the soil resists less than the spring pushes";
+      if (weaker && !near_floor)
+        why = "stalled at " + printf_number("%.1f", s) + " mm, where the soil resists less than the spring pushes";
     }
     if (why.empty() && reach.latest_mm && r.max_tip_depth_mm > *reach.latest_mm)
-      why = "tip reached " + printf_number("%.1f", r.max_tip_depth_mm) + " mm, past " + printf_number("%.1f", *reach.latest_mm) +
-            " mm where the soil resists more than the spring can push";
+      why = "tip reached " + printf_number("%.1f", r.max_tip_depth_mm) + " mm, past " +
+            printf_number("%.1f", *reach.latest_mm) + " mm where the soil resists more than the spring can push";
     row["contradicts"] = !why.empty();
     if (!why.empty()) {
       row["why"] = why;
@@ -153,10 +154,14 @@ Check stall_prediction_check(const ForceDepth& reach, double curve_max_mm, const
                     "root runs contradicting the prediction from the root-like probe (1 mm, the root's friction and "
                     "speed): the root must stall or turn where the probe's tip resistance reaches what the growth "
                     "spring still pushes at its stiffest when the element completes (k_max (L0 - d_e) = " +
-                    printf_number("%.3f", reach.force_N) + " N), and cannot stall where the resistance is below it; "
-                    "prediction: between " + (reach.earliest_mm ? printf_number("%.0f", *reach.earliest_mm) + " mm" : "beyond the curve") +
-                    " and " + (reach.latest_mm ? printf_number("%.0f", *reach.latest_mm) + " mm" : "beyond the curve (" + printf_number("%.0f", curve_max_mm) + " mm)") +
-                    " deep",
+                        printf_number("%.3f", reach.force_N) +
+                        " N), and cannot stall where the resistance is below it; "
+                        "prediction: between " +
+                        (reach.earliest_mm ? printf_number("%.0f", *reach.earliest_mm) + " mm" : "beyond the curve") +
+                        " and " +
+                        (reach.latest_mm ? printf_number("%.0f", *reach.latest_mm) + " mm"
+                                         : "beyond the curve (" + printf_number("%.0f", curve_max_mm) + " mm)") +
+                        " deep",
                     double(contradictions), 0.0);
   c.n = roots.size();
   c.negative_control = kControlStallPrediction;

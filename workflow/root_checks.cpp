@@ -1,8 +1,9 @@
 #include "workflow/root_checks.hpp"
-#include "workflow/printf_number.hpp"
 
 #include <algorithm>
 #include <cstdio>
+
+#include "workflow/printf_number.hpp"
 
 namespace rootdem::workflow {
 
@@ -97,13 +98,16 @@ void add_meander(CheckList& checks, const RootCase& c) {
   std::vector<double> layered, uniform;
   const nlohmann::json rows = window_rows(c.runs, layered);
   const nlohmann::json reference = window_rows(c.reference, uniform);
-  Check k = ci_above("two_layer_bottom_meanders_more", CheckKind::validation,
-                     "ln(tortuosity below / above the interface) over two arc windows of equal length meeting where the "
-                     "root first crosses it (the initial chain left out; each window as long as the shorter side, at "
-                     "least " + printf_number("%.0f", kMinLayerWindow_mm) + " mm), paired per run; its ensemble mean minus the "
-                     "same measure of the uniform case's roots at the same depth, Welch 95 % CI above 0 (paper: more "
-                     "meandering in the hard bottom layer than in the uniform density case)",
-                     welch_difference_ci(layered, uniform), 0.0, 0);
+  Check k =
+      ci_above("two_layer_bottom_meanders_more", CheckKind::validation,
+               "ln(tortuosity below / above the interface) over two arc windows of equal length meeting where the "
+               "root first crosses it (the initial chain left out; each window as long as the shorter side, at "
+               "least " +
+                   printf_number("%.0f", kMinLayerWindow_mm) +
+                   " mm), paired per run; its ensemble mean minus the "
+                   "same measure of the uniform case's roots at the same depth, Welch 95 % CI above 0 (paper: more "
+                   "meandering in the hard bottom layer than in the uniform density case)",
+               welch_difference_ci(layered, uniform), 0.0, 0);
   k.n = layered.size();
   k.negative_control = kControlMeander;
   const MeanCi own = mean_ci(layered), ref = mean_ci(uniform);
@@ -114,7 +118,8 @@ void add_meander(CheckList& checks, const RootCase& c) {
   } else if (layered.size() < kMinEnsembleRuns || uniform.size() < kMinEnsembleRuns) {
     k = inconclusive(std::move(k), std::to_string(layered.size()) + " two-layer and " + std::to_string(uniform.size()) +
                                        " uniform runs give windows, " + std::to_string(kMinEnsembleRuns) +
-                                       " of each needed (a root that did not reach " + printf_number("%.0f", kMinLayerWindow_mm) +
+                                       " of each needed (a root that did not reach " +
+                                       printf_number("%.0f", kMinLayerWindow_mm) +
                                        " mm past the interface gives none: see details)");
   }
   checks.add(settle(std::move(k), c, "layer_tortuosity_ratio"));

@@ -1,10 +1,11 @@
 #include "workflow/root_geometry.hpp"
-#include "workflow/not_a_number.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <gsl/gsl_fit.h>
 #include <limits>
+
+#include "workflow/not_a_number.hpp"
 
 namespace rootdem::workflow {
 

@@ -242,9 +242,10 @@ void write_cases_csv(const std::vector<Case>& cases, const fs::path& file) {
     std::string st = c.status;
     for (char& ch : st)
       if (ch == ',' || ch == '\n' || ch == '"') ch = ';';
-    csv << c.pattern << ',' << c.degradation << ',' << c.severity << ',' << with_5_digits(c.level) << ',' << (c.unreliable() ? 0 : 1)
-        << ',' << (c.estimate ? 1 : 0) << ',' << with_5_digits(c.d) << ',' << with_5_digits(c.delta_d) << ',' << with_5_digits(c.ci_half) << ','
-        << with_5_digits(c.r2) << ',' << with_5_digits(c.seg_iou) << ',' << with_5_digits(c.length_ratio) << ',' << c.failed_stage << ','
+    csv << c.pattern << ',' << c.degradation << ',' << c.severity << ',' << with_5_digits(c.level) << ','
+        << (c.unreliable() ? 0 : 1) << ',' << (c.estimate ? 1 : 0) << ',' << with_5_digits(c.d) << ','
+        << with_5_digits(c.delta_d) << ',' << with_5_digits(c.ci_half) << ',' << with_5_digits(c.r2) << ','
+        << with_5_digits(c.seg_iou) << ',' << with_5_digits(c.length_ratio) << ',' << c.failed_stage << ','
         << with_5_digits(c.ms) << ",\"" << st << "\"\n";
   }
   write_file_atomic(file, csv.str());

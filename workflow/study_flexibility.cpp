@@ -1,5 +1,4 @@
 #include "workflow/study_flexibility.hpp"
-#include "workflow/not_a_number.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -11,16 +10,17 @@
 #include "common/json.hpp"
 #include <sstream>
 
-#include "workflow/ensemble_stats.hpp"
-#include "workflow/run_summary.hpp"
-#include "workflow/scene_stability.hpp"
-#include "workflow/sweep_plan.hpp"
-#include "workflow/sweep_runner.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/plot_runner.hpp"
 #include "common/program_paths.hpp"
 #include "sim/scene_toml.hpp"
+#include "workflow/ensemble_stats.hpp"
+#include "workflow/not_a_number.hpp"
+#include "workflow/run_summary.hpp"
+#include "workflow/scene_stability.hpp"
+#include "workflow/sweep_plan.hpp"
+#include "workflow/sweep_runner.hpp"
 
 namespace rootdem::workflow {
 
@@ -158,14 +158,17 @@ void tabulate_points(const std::vector<Point>& points, PointTables& t) {
     t.worst_max_fraction = std::max(t.worst_max_fraction, mm.n ? mm.mean : 0.0);
     for (double x : f) t.highest_force = std::max(t.highest_force, x);
     auto ci = [](const MeanCi& m, int side) { return m.ci95_half ? m.mean + side * *m.ci95_half : kNaN; };
-    t.points_csv << toml_float(p.ei) << ',' << toml_float(p.eta) << ',' << toml_float(p.growth_dt_s) << ',' << mf.n << ',' << toml_float(mf.mean) << ','
-                 << toml_float(ci(mf, -1)) << ',' << toml_float(ci(mf, 1)) << ',' << toml_float(mt.mean) << ',' << toml_float(ci(mt, -1)) << ','
-                 << toml_float(ci(mt, 1)) << ',' << toml_float(md.mean) << ',' << toml_float(ci(md, -1)) << ',' << toml_float(ci(md, 1)) << ','
+    t.points_csv << toml_float(p.ei) << ',' << toml_float(p.eta) << ',' << toml_float(p.growth_dt_s) << ',' << mf.n
+                 << ',' << toml_float(mf.mean) << ',' << toml_float(ci(mf, -1)) << ',' << toml_float(ci(mf, 1)) << ','
+                 << toml_float(mt.mean) << ',' << toml_float(ci(mt, -1)) << ',' << toml_float(ci(mt, 1)) << ','
+                 << toml_float(md.mean) << ',' << toml_float(ci(md, -1)) << ',' << toml_float(ci(md, 1)) << ','
                  << toml_float(mm.n ? mm.mean : kNaN) << '\n';
     for (const auto& r : p.runs)
-      t.runs_csv << toml_float(p.ei) << ',' << toml_float(p.eta) << ',' << r.id << ',' << r.status << ',' << toml_float(r.tip_force_N) << ','
-                 << toml_float(r.tortuosity) << ',' << toml_float(r.fractal_dimension) << ',' << toml_float(r.tip_depth_mm) << ','
-                 << toml_float(r.length_mm) << ',' << toml_float(r.spring_mean_N) << ',' << toml_float(r.max_stiffness_fraction) << '\n';
+      t.runs_csv << toml_float(p.ei) << ',' << toml_float(p.eta) << ',' << r.id << ',' << r.status << ','
+                 << toml_float(r.tip_force_N) << ',' << toml_float(r.tortuosity) << ','
+                 << toml_float(r.fractal_dimension) << ',' << toml_float(r.tip_depth_mm) << ','
+                 << toml_float(r.length_mm) << ',' << toml_float(r.spring_mean_N) << ','
+                 << toml_float(r.max_stiffness_fraction) << '\n';
     t.points.push_back({{"bending_stiffness_N_m2", p.ei},
                         {"flexibility", p.eta},
                         {"growth_dt_s", p.growth_dt_s},
@@ -223,7 +226,9 @@ void run_flexibility_study(const StudyOptions& o) {
   out["tip_force_definition"] = "time mean of the soil's reaction on the cap along the elongation direction (cap_reaction_mean_N)";
   out["points"] = t.points;
   out["exponential_fit"] = exponential_fit_json(fit, kn, mean_d);
-  out["power_law_fit"] = {{"model", "tip_force = C eta^b"}, {"ok", power.ok}, {"exponent", finite_or_null(power.exponent)},
+  out["power_law_fit"] = {{"model", "tip_force = C eta^b"},
+                          {"ok", power.ok},
+                          {"exponent", finite_or_null(power.exponent)},
                           {"r_squared", finite_or_null(power.r_squared)}};
   out["drive"] = {{"max_push_N", max_drive_N},
                   {"largest_run_mean_tip_force_N", t.highest_force},

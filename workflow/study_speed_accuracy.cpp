@@ -73,16 +73,23 @@ std::vector<SimConfig> sim_configs(bool quick, const Scale& sc, const SceneDef& 
   std::vector<SimConfig> c;
   const double bed_dt = shipped.numerics.dt_s, growth_dt = shipped.numerics.growth_step_s();
   // Reference: both steps halved, nothing asleep — the most faithful configuration tried.
-  c.push_back({"reference", "reference", "dt " + toml_float(bed_dt / 2) + " s (growth " + toml_float(growth_dt / 2) + " s), sleeping off",
-               {{"numerics.dt_s", toml_float(bed_dt / 2)}, {"numerics.growth_dt_s", toml_float(growth_dt / 2)}, {"sleeping.enabled", "false"}},
-               false, true});
+  c.push_back({"reference",
+               "reference",
+               "dt " + toml_float(bed_dt / 2) + " s (growth " + toml_float(growth_dt / 2) + " s), sleeping off",
+               {{"numerics.dt_s", toml_float(bed_dt / 2)},
+                {"numerics.growth_dt_s", toml_float(growth_dt / 2)},
+                {"sleeping.enabled", "false"}},
+               false,
+               true});
   c.push_back({"default", "default", "shipped defaults", {}, true});
   // The dt knob scales the bed's step (1.25 × the shipped 2.0e-5 s is LAMMPS's 2.5e-5 s, past the
   // caged-disk onset: experiments/stability). The growth step scales with it when finer and stays
   // at the root's limit when coarser (a coarser one is past the chain's critical step).
   for (double f : quick ? std::vector<double>{0.75, 1.25} : std::vector<double>{0.75, 1.25, 1.5}) {
     const double dt = f * bed_dt, growth = std::min(growth_dt, f * growth_dt);
-    c.push_back({"dt_" + toml_float(dt), "dt", toml_float(dt) + " s (growth " + toml_float(growth) + " s)",
+    c.push_back({"dt_" + toml_float(dt),
+                 "dt",
+                 toml_float(dt) + " s (growth " + toml_float(growth) + " s)",
                  {{"numerics.dt_s", toml_float(dt)}, {"numerics.growth_dt_s", toml_float(growth)}}});
   }
   c.push_back({"damping_lighter_mass", "damping", "lighter_mass", {{"contacts.damping", "\"lighter_mass\""}}});
@@ -394,8 +401,8 @@ nlohmann::json points_table(const std::vector<Point>& pts, std::ostringstream& c
     std::replace(value.begin(), value.end(), ',', ';');
     csv << p.group << ',' << p.name << ',' << p.knob << ',' << value << ',' << toml_float(p.cost_s) << ','
         << (std::isfinite(p.work) ? toml_float(p.work) : "") << ','
-        << (std::isfinite(p.error_se) ? toml_float(p.error_se) : "inf") << ',' << (j["on_front"].get<bool>() ? 1 : 0) << ','
-        << p.is_default << ',' << p.is_reference << ',' << p.failed << ',' << p.runs_ok << ',' << p.runs;
+        << (std::isfinite(p.error_se) ? toml_float(p.error_se) : "inf") << ',' << (j["on_front"].get<bool>() ? 1 : 0)
+        << ',' << p.is_default << ',' << p.is_reference << ',' << p.failed << ',' << p.runs_ok << ',' << p.runs;
     for (const char* q : {"tip_depth_mm", "root_length_mm", "fractal_dimension", "cap_reaction_N", "skeleton_length_mm"}) {
       csv << ',';
       if (p.z.count(q)) {
@@ -479,7 +486,8 @@ void run_speed_accuracy_study(const StudyOptions& o) {
   out["configs"] = points_table(pts, csv);
   write_file_atomic(o.out / "speed_accuracy.csv", csv.str());
   run_plot_script("study_speed_accuracy.py",
-                  {(o.out / "speed_accuracy.csv").string(), toml_float(seed_noise_floor_se(4)), (o.out / "speed_accuracy_simulation_pareto.png").string(),
+                  {(o.out / "speed_accuracy.csv").string(), toml_float(seed_noise_floor_se(4)),
+                   (o.out / "speed_accuracy_simulation_pareto.png").string(),
                    (o.out / "speed_accuracy_analysis_pareto.png").string()});
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   out["wall_time_s"] = wall;

@@ -104,11 +104,12 @@ nlohmann::json probe_variant(const SceneDef& bed, const Variant& v, const BedSpe
   std::fprintf(stderr, " blow-up at %.3g s (%zu probes, %.1f s)\n", s.blowup_dt_s, s.samples.size(), s.wall_time_s);
   const double ratio = s.blowup_dt_s > 0 ? s.blowup_dt_s / pred.critical_dt_s : 0.0;
   csv << v.name << ',' << damping_name(v.damping) << ',' << integrator_name(v.integrator) << ','
-      << with_4_digits(pred.critical_dt_s) << ',' << with_4_digits(pred.packed_dt_s) << ',' << with_4_digits(s.stable_dt_s) << ','
-      << with_4_digits(s.blowup_dt_s) << ',' << with_4_digits(ratio) << ',' << s.samples.size() << ',' << with_4_digits(s.wall_time_s) << '\n';
+      << with_4_digits(pred.critical_dt_s) << ',' << with_4_digits(pred.packed_dt_s) << ','
+      << with_4_digits(s.stable_dt_s) << ',' << with_4_digits(s.blowup_dt_s) << ',' << with_4_digits(ratio) << ','
+      << s.samples.size() << ',' << with_4_digits(s.wall_time_s) << '\n';
   for (const auto& p : s.samples)
-    samples << v.name << ',' << with_4_digits(p.dt_s) << ',' << with_4_digits(p.dt_s / pred.critical_dt_s) << ',' << (p.tripped ? 1 : 0)
-            << ',' << p.steps << ',' << with_4_digits(p.wall_time_s) << '\n';
+    samples << v.name << ',' << with_4_digits(p.dt_s) << ',' << with_4_digits(p.dt_s / pred.critical_dt_s) << ','
+            << (p.tripped ? 1 : 0) << ',' << p.steps << ',' << with_4_digits(p.wall_time_s) << '\n';
   return {{"variant", v.name},
           {"damping", damping_name(v.damping)},
           {"integrator", integrator_name(v.integrator)},

@@ -84,7 +84,8 @@ TEST(CutStem, StemIntoAThickerRootMassIsFound) {
   const Found f = find(m);
   EXPECT_EQ(f.count, 1);
   EXPECT_GT(cv::countNonZero(f.stem(cv::Rect(0, 40, kStemImageSize.width, 150))), 0.85 * 22 * 150);
-  EXPECT_EQ(cv::countNonZero(f.stem(cv::Rect(0, 260, kStemImageSize.width, kStemImageSize.height - 260))), 0) << "the mass is kept";
+  EXPECT_EQ(cv::countNonZero(f.stem(cv::Rect(0, 260, kStemImageSize.width, kStemImageSize.height - 260))), 0)
+      << "the mass is kept";
   // Control: the same mass and roots without the stem.
   cv::Mat mass = cv::Mat::zeros(kStemImageSize, CV_8UC1);
   cv::ellipse(mass, cv::Point(250, 330), cv::Size(70, 110), 0, 0, 360, 255, cv::FILLED);

@@ -29,7 +29,6 @@ std::string quoted(const fs::path& p) {
 using Result = test::CommandResult;
 Result run_shell(const std::string& args) { return test::run_rootdem_shell(args); }
 
-
 // Contacts between each disk and the next one, forces rising along the list, as a stand-in for
 // a bed's contacts (rendering and export do not check the geometry).
 void add_chain_contacts(Snapshot& s) {
@@ -75,7 +74,7 @@ TEST(RenderCommand, RerendersSavedSnapshots) {
   make_run(tmp.path() / "run");
   const fs::path out = tmp.path() / "out";
   const Result r = run_shell("render " + quoted(tmp.path() / "run") + " --out " + quoted(out) +
-                               " --scale-px-per-mm 4 --view both --scale-bar --frame --movie");
+                             " --scale-px-per-mm 4 --view both --scale-bar --frame --movie");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* name : {"t0.0000s_0.0h_photo.png", "t0.0500s_45.2h_mask.png", "t0.1000s_90.5h_photo.png",
                            "t0.1000s_90.5h_mask.png", "growth.mp4", "render.json"})
@@ -93,7 +92,7 @@ TEST(RenderCommand, MaskOnly) {
   TempDir tmp("cmd_render_mask");
   make_run(tmp.path() / "run");
   const Result r = run_shell("render " + quoted(tmp.path() / "run") + " --out " + quoted(tmp.path() / "out") +
-                               " --view mask --scale-px-per-mm 2");
+                             " --view mask --scale-px-per-mm 2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(tmp.path() / "out" / "t0.0500s_45.2h_mask.png"));
   EXPECT_FALSE(fs::exists(tmp.path() / "out" / "t0.0500s_45.2h_photo.png"));
@@ -111,7 +110,7 @@ TEST(RenderCommand, ForceViewFramesWithOneScaleForTheRun) {
   make_run(tmp.path() / "run", 30, true);
   const fs::path out = tmp.path() / "out";
   const Result r = run_shell("render " + quoted(tmp.path() / "run") + " --out " + quoted(out) +
-                               " --view forces --scale-px-per-mm 4");
+                             " --view forces --scale-px-per-mm 4");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* name : {"t0.0000s_0.0h_forces.png", "t0.1000s_90.5h_forces.png"})
     EXPECT_TRUE(fs::exists(out / name)) << name << "\n" << r.output;
@@ -122,7 +121,7 @@ TEST(RenderCommand, ForceViewFramesWithOneScaleForTheRun) {
   EXPECT_NEAR(j.at("forces").at("force_scale_N").get<double>(), 0.1, 1e-12);
   EXPECT_EQ(j.at("frames").at(0).at("forces").get<std::string>(), "t0.0000s_0.0h_forces.png");
   const Result fixed = run_shell("render " + quoted(tmp.path() / "run") + " --out " + quoted(tmp.path() / "out2") +
-                                   " --view forces --scale-px-per-mm 1 --force-scale-N 0.5 --colour-map cividis");
+                                 " --view forces --scale-px-per-mm 1 --force-scale-N 0.5 --colour-map cividis");
   ASSERT_EQ(fixed.exit_code, 0) << fixed.output;
   std::ifstream in2(tmp.path() / "out2" / "render.json");
   EXPECT_EQ(nlohmann::json::parse(in2).at("forces").at("force_scale_N").get<double>(), 0.5);
@@ -197,7 +196,7 @@ TEST(RenderCommand, ImageTooLargeForTheBoxIsRefusedBeforeWriting) {
   TempDir tmp("cmd_render_big");
   make_run(tmp.path() / "run", 400);  // 400 mm at 45 px/mm: 18000 px wide
   const Result r = run_shell("render " + quoted(tmp.path() / "run") + " --out " + quoted(tmp.path() / "out") +
-                               " --scale-px-per-mm 45");
+                             " --scale-px-per-mm 45");
   expect_one_line_error(r, "16384 px a side");
   EXPECT_FALSE(has_png(tmp.path() / "out"));
 }
@@ -212,7 +211,7 @@ TEST(BenchRenderCommand, SmokeRunWritesJson) {
   TempDir tmp("bench_render");
   const fs::path json = tmp.path() / "bench.json";
   const Result r = run_shell("bench-render --frames 3 --warmup-frames 1 --encode-frames 1 --scale-px-per-mm 1 --out " +
-                               quoted(json));
+                             quoted(json));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(json);
   const auto j = nlohmann::json::parse(in);
