@@ -7,6 +7,7 @@ add_library(rootdem_analysis STATIC
   components.cpp
   degrade.cpp
   disc_marker.cpp
+  distance_map.cpp
   exact_fractals.cpp
   illumination.cpp
   green_tissue.cpp

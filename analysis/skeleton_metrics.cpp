@@ -14,17 +14,6 @@ double kimura_length(long orthogonal_links, long diagonal_links) {
   return std::sqrt(nd * nd + (nd + no / 2.0) * (nd + no / 2.0)) + no / 2.0;
 }
 
-cv::Mat distance_to_background(const cv::Mat& mask) {
-  cv::Mat distance = cv::Mat::zeros(mask.size(), CV_32F);
-  if (cv::countNonZero(mask) == 0) return distance;
-  const cv::Rect box = cv::boundingRect(mask);
-  cv::Mat padded, d;
-  cv::copyMakeBorder(mask(box) != 0, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
-  cv::distanceTransform(padded, d, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  d(cv::Rect(1, 1, box.width, box.height)).copyTo(distance(box));
-  return distance;
-}
-
 SkeletonMetrics measure_skeleton(const cv::Mat& s, const cv::Mat& distance) {
   SkeletonMetrics m;
   auto on = [&](int x, int y) { return x >= 0 && y >= 0 && x < s.cols && y < s.rows && s.at<unsigned char>(y, x) != 0; };

@@ -3,6 +3,8 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "analysis/distance_map.hpp"  // the distance maps measure_skeleton takes
+
 namespace rootdem::analysis {
 
 struct SkeletonMetrics {
@@ -28,9 +30,5 @@ SkeletonMetrics measure_skeleton(const cv::Mat& skeleton, const cv::Mat& distanc
 
 // Kimura et al. 1999 eq. 6 from link counts.
 double kimura_length(long orthogonal_links, long diagonal_links);
-
-// Euclidean distance of every foreground pixel to the nearest background pixel (CV_32F), computed
-// within the foreground's bounding box padded by one pixel.
-cv::Mat distance_to_background(const cv::Mat& mask);
 
 }  // namespace rootdem::analysis

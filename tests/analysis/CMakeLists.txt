@@ -7,6 +7,7 @@ rootdem_gtest_suite(rootdem_analysis_tests SOURCE_DIR LABELS analysis LIBS rootd
   components_test.cpp
   centreline.cpp
   degrade_test.cpp
+  distance_map_test.cpp
   image_io_test.cpp
   line_fit_test.cpp
   non_root_test.cpp
