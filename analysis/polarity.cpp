@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <vector>
 #include <opencv2/imgproc.hpp>
 
 #include "analysis/illumination.hpp"
@@ -20,18 +22,31 @@ long count_above(const cv::Mat& image, float t) {
   return n;
 }
 
-// A high quantile of the line strength: the root's centre line, not a single speck.
+// A high quantile of the line strength: the root's centre line, not a single speck. The value at
+// rank floor(q (n - 1)) of the sorted sample, found as the smallest of the n - rank largest values
+// kept in a heap: one pass, no copy of the sample (nth_element on it cost several ms per call).
 float high_quantile(const cv::Mat& image, double q) {
-  std::vector<float> v;
-  v.reserve(image.total() / 2 + 1);
   // Every other row: the quantile of a million pixels does not need all of them.
+  const std::size_t n = static_cast<std::size_t>((image.rows + 1) / 2) * static_cast<std::size_t>(image.cols);
+  if (n == 0) return 0.0f;
+  const auto rank = static_cast<std::size_t>(q * static_cast<double>(n - 1));
+  const std::size_t keep = n - rank;
+  std::vector<float> top;  // min-heap of the `keep` largest values seen
+  top.reserve(keep);
   for (int y = 0; y < image.rows; y += 2) {
     const float* row = image.ptr<float>(y);
-    v.insert(v.end(), row, row + image.cols);
+    for (int x = 0; x < image.cols; ++x) {
+      if (top.size() < keep) {
+        top.push_back(row[x]);
+        std::push_heap(top.begin(), top.end(), std::greater<>());
+      } else if (row[x] > top.front()) {
+        std::pop_heap(top.begin(), top.end(), std::greater<>());
+        top.back() = row[x];
+        std::push_heap(top.begin(), top.end(), std::greater<>());
+      }
+    }
   }
-  auto it = v.begin() + static_cast<std::ptrdiff_t>(q * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), it, v.end());
-  return *it;
+  return top.front();
 }
 
 }  // namespace

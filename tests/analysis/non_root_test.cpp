@@ -58,7 +58,7 @@ void photograph(Scene& scene, unsigned grain_seed, const std::string& name) {
 }
 
 struct DropCheck {
-  std::optional<RemovalReason> reason;  // what at least half of the object's removed pixels carry
+  std::optional<RemovalReason> reason = std::nullopt;  // what at least half of the object's removed pixels carry
   double min_root_recall = 0.95;
   int min_kept_without_rules = 100;  // px of the object kept under `without_rules`
 };
@@ -70,7 +70,9 @@ Segmentation expect_dropped(const Scene& scene, const cv::Mat& object, const Seg
                             const DropCheck& check = {}) {
   const Segmentation s = segment_roots(scene.photo);
   EXPECT_EQ(kept_on(s, object), 0);
-  if (check.reason) EXPECT_GE(share_removed_as(s, object, *check.reason), 0.5);
+  if (check.reason) {
+    EXPECT_GE(share_removed_as(s, object, *check.reason), 0.5);
+  }
   expect_roots_kept(scene, s, check.min_root_recall);
   EXPECT_GT(kept_on(segment_roots(scene.photo, without_rules), object), check.min_kept_without_rules);
   return s;
