@@ -83,7 +83,7 @@ struct NumericsDef {
   double gravity_m_s2 = 9.81;
   double skin_m = 0.2e-3;              // smallest Verlet-list skin (LAMMPS uses 0.2 mm on this bed)
   double max_skin_m = 0.6e-3;          // largest skin, for fast-moving beds (the falling phase)
-  std::uint32_t rebuild_target_steps = 10;  // the skin is sized so the fastest element needs this many steps to use it
+  std::uint32_t rebuild_target_steps = 10;  // the skin is sized so the soil's fastest-travelling element needs this many steps to use it
   std::uint32_t sort_every_rebuilds = 50;  // spatial re-sort of the soil for cache locality
   std::uint32_t threads = 0;           // 0 = OpenMP default
   // Below this many integrated elements a step runs on one thread: starting a parallel region

@@ -82,6 +82,7 @@ void World::remember_positions() {
   x_at_build_ = particles_.state.x;
   y_at_build_ = particles_.state.y;
   max_disp2_ = 0;
+  soil_s_since_build_ = 0;
 }
 
 void World::refresh_active() {
@@ -125,15 +126,31 @@ void World::rebuild_now() {
 }
 
 double World::adapted_skin() const {
-  // Wide enough that the fastest element takes rebuild_target_steps to cross half of it: while a
-  // bed falls, rebuilds every other step would cost more than the extra pairs of a wider skin.
-  // (A skin sized from the measured growth of the largest displacement was tried and not kept:
-  // it changed the golden trajectory without a measured gain.)
+  // Wide enough that the soil's fastest element takes rebuild_target_steps to cross half of it:
+  // while a bed falls, rebuilds every other step would cost more than the extra pairs of a wider
+  // skin. An element counts with its speed only if it goes somewhere: one that travelled less than a
+  // quarter of what its speed would carry it over the list that ends here is rattling in a cage, and
+  // counts with the speed of its travel. In a settled bed a few caged disks rattle at up to about
+  // 1 m/s and go nowhere; their speed held every element's list at the 0.6 mm ceiling, 3.4 listed
+  // pairs per element where the floor's 0.2 mm lists 2.5 (experiments/bench/2026-12-18_skin.md).
+  // Free fall from rest travels half of speed × age, landing more: both count with their speed, as
+  // before. (A skin sized from the largest displacement alone was tried and not kept: it changed
+  // the golden trajectory without a measured gain.)
   const auto& num = scene_.numerics;
   const auto& s = particles_.state;
+  const double age_s = rebuilds_ > 0 ? soil_s_since_build_ : 0.0;  // the first list has no history
+  constexpr double kCaged = 4.0;  // travel under 1/4 of speed × age: rattling in place
   double v2 = 0;
-  for (std::size_t i = 0; i < particles_.size(); ++i)
-    if (awake_[i] && i < soil_count_) v2 = std::max(v2, s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]);
+  for (std::size_t i = 0; i < soil_count_; ++i) {
+    if (!awake_[i]) continue;
+    double vi2 = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i];
+    if (age_s > 0) {
+      const double dx = s.x[i] - x_at_build_[i], dy = s.y[i] - y_at_build_[i];
+      const double travel2 = dx * dx + dy * dy;
+      if (kCaged * kCaged * travel2 < vi2 * age_s * age_s) vi2 = travel2 / (age_s * age_s);
+    }
+    v2 = std::max(v2, vi2);
+  }
   // The soil moves once per soil step (soil_multiple_ root steps with multi-rate growth).
   const double wanted = 2.0 * std::sqrt(v2) * (dt_s_ * double(soil_multiple_)) * double(num.rebuild_target_steps);
   return std::clamp(wanted, num.skin_m, num.max_skin_m);
@@ -258,6 +275,7 @@ void World::step_multirate() {
     if (++substep_ == soil_multiple_) {
       // The soil's step, under its own forces and the mean of the root's push over the n steps.
       max_disp2_ = std::max(max_disp2_, leapfrog_step(s, p, soil_dt, ref, ElementSet{soil_count_, nullptr, threads_}));
+      soil_s_since_build_ += soil_dt;
       substep_ = 0;
     }
   }
@@ -279,6 +297,7 @@ void World::step() {
     compute_forces();
     ScopedPhase timed(timers_, StepPhase::Integration);
     max_disp2_ = std::max(max_disp2_, leapfrog_step(s, p, dt_s_, {&x_at_build_, &y_at_build_, soil_count_}, active_set()));
+    soil_s_since_build_ += dt_s_;
   } else {
     if (!forces_valid_) {
       maybe_rebuild();
@@ -288,6 +307,7 @@ void World::step() {
       ScopedPhase timed(timers_, StepPhase::Integration);
       max_disp2_ = std::max(max_disp2_, verlet_drift(s, p, dt_s_, {&x_at_build_, &y_at_build_, soil_count_}, active_set(),
                                                       half_vx_, half_vy_, half_w_));
+      soil_s_since_build_ += dt_s_;
     }
     maybe_rebuild();
     compute_forces();

@@ -177,7 +177,8 @@ class World {
   double time_s_ = 0;
   std::uint64_t steps_ = 0;
   std::uint64_t rebuilds_ = 0;
-  double max_disp2_ = 0;
+  double max_disp2_ = 0;                      // largest squared soil displacement since the last build
+  double soil_s_since_build_ = 0;              // soil time the current list has lasted (s)
   double skin_m_ = 0;
   bool rebuild_requested_ = true;
   bool forces_valid_ = false;

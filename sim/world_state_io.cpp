@@ -9,7 +9,7 @@ namespace rootdem {
 
 namespace {
 // Bump whenever the layout below changes: containers that embed a world state refuse old ones.
-constexpr std::uint32_t kWorldStateFormat = 5;
+constexpr std::uint32_t kWorldStateFormat = 6;  // 6: the soil time the current list has lasted
 }  // namespace
 
 void write_world_state(const World& w, BinaryWriter& out) {
@@ -42,6 +42,7 @@ void write_world_state(const World& w, BinaryWriter& out) {
   out.put(w.steps_);
   out.put(w.rebuilds_);
   out.put(w.max_disp2_);
+  out.put(w.soil_s_since_build_);
   out.put(w.skin_m_);
   out.put<std::uint8_t>(w.rebuild_requested_);
   out.put<std::uint8_t>(w.forces_valid_);
@@ -90,6 +91,7 @@ void read_world_state(World& w, BinaryReader& in) {
   w.steps_ = in.get<std::uint64_t>();
   w.rebuilds_ = in.get<std::uint64_t>();
   w.max_disp2_ = in.get<double>();
+  w.soil_s_since_build_ = in.get<double>();
   w.skin_m_ = in.get<double>();
   w.rebuild_requested_ = in.get<std::uint8_t>() != 0;
   w.forces_valid_ = in.get<std::uint8_t>() != 0;
@@ -101,7 +103,8 @@ void read_world_state(World& w, BinaryReader& in) {
   // A checkpoint taken during growth holds the growth step (numerics.growth_dt_s), a bed the bed's.
   if (!(w.dt_s_ == w.scene_.numerics.dt_s || w.dt_s_ == w.scene_.numerics.growth_step_s())) in.fail("time step of another scene");
   if (!(w.skin_m_ >= w.scene_.numerics.skin_m && w.skin_m_ <= w.scene_.numerics.max_skin_m)) in.fail("skin out of range");
-  if (!std::isfinite(w.gravity_x_) || !std::isfinite(w.gravity_y_) || !std::isfinite(w.max_disp2_)) in.fail("non-finite step state");
+  if (!std::isfinite(w.gravity_x_) || !std::isfinite(w.gravity_y_) || !std::isfinite(w.max_disp2_) ||
+      !(w.soil_s_since_build_ >= 0 && std::isfinite(w.soil_s_since_build_))) in.fail("non-finite step state");
   for (const auto* v : {&w.half_vx_, &w.half_vy_, &w.half_w_})
     if (v->size() != w.half_vx_.size() || (!v->empty() && v->size() != n)) in.fail("half-step velocities of wrong length");
   // Derived data: reverse lists, per-pair buffers, the cell grid as it was at the last rebuild.

@@ -134,13 +134,15 @@ TEST(Controls, CapReactionRisesInABedHeavierWithDepth) {
 TEST(Controls, OneDensityHasNoLayerDifference) {
   // Both layers at 2.0 g/cm³, and the uniform reference at 2.0 too: the interface is a depth, not a
   // change of soil. (Within one root, the deeper window meanders more even so: that is why the check
-  // subtracts the uniform roots' windows at the same depth.) 0.1 s of growth: the merged root grows
-  // fast enough that 3 of the 6 two-layer roots give windows (0.2 s gave 4, at three times the cost).
+  // subtracts the uniform roots' windows at the same depth.) 0.1 s of growth, the interface a quarter
+  // of the bed down: 5 of the 6 two-layer roots and all 6 uniform ones give windows, 3 of each being
+  // needed. With the interface at 35 % the control sat on that threshold (3 of 6, and 2 of 6 once the
+  // beds changed at the bit level), where it was skipped, not failed.
   const fs::path dir = test::temp_dir("ctl-onedens");
   const auto v = verdict_of(with(controls_report(dir / "out", "uniform,two_layer", 6),
                                  {"--set", "soil.layers=[{name=\"u\", density_g_cm3=2.0, fraction=1.0}]", "--set",
                                   "growth.duration_s=0.1", "--set", "output.times_s=[0.0, 0.1]", "--two-layer-set",
-                                  "soil.layers=[{name=\"top\", density_g_cm3=2.0, fraction=0.35}, {name=\"bottom\", density_g_cm3=2.0, fraction=0.65}]"}),
+                                  "soil.layers=[{name=\"top\", density_g_cm3=2.0, fraction=0.25}, {name=\"bottom\", density_g_cm3=2.0, fraction=0.75}]"}),
                             dir / "out", "two_layer_bottom_meanders_more");
   expect_verdict(v, false);
   fs::remove_all(dir);

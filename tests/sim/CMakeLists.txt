@@ -9,6 +9,7 @@ rootdem_gtest_suite(sim_tests SOURCE_DIR TIMEOUT 300 LIBS rootdem_test_worlds SO
   test_pair_list.cpp
   test_multirate.cpp
   test_rebuild_trigger.cpp
+  test_skin_rule.cpp
   test_penetrometer.cpp
   test_resting_and_incline.cpp
   test_root_bending.cpp
