@@ -36,7 +36,7 @@ struct Pattern {
   std::string name;
   cv::Mat truth;  // 0/255, the object as drawn
   double width_px;  // widest stroke, what a user passes as --max-root-width
-  cv::Mat photo;    // the photograph when it is not drawn from `truth` (the renderer's photo view)
+  cv::Mat photo{};  // the photograph when it is not drawn from `truth` (the renderer's photo view)
 };
 
 // A binary line drawing thickened to `width_px` and framed by a margin, so the photo pipeline sees
@@ -155,9 +155,9 @@ struct Case {
   int severity = 0;
   double level = 0;
   bool estimate = false;
-  std::string status;
+  std::string status{};
   double d = 0, delta_d = 0, ci_half = 0, r2 = 0, seg_iou = 0, length_ratio = 0, ms = 0;
-  std::string failed_stage;  // first failing stage, or "none"
+  std::string failed_stage{};  // first failing stage, or "none"
   bool unreliable() const { return status.rfind("ok", 0) != 0; }
   bool wrong() const { return !estimate || std::abs(delta_d) > kMaxDeltaD; }
 };

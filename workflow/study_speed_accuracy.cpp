@@ -217,7 +217,7 @@ struct Point {
   std::string group, name, knob, value;
   double cost_s = 0, error_se = 0;
   double work = NAN;  // simulation: median element-steps of growth (independent of machine load)
-  std::map<std::string, double> z;
+  std::map<std::string, double> z{};
   bool is_default = false, is_reference = false, failed = false;
   int runs_ok = 0, runs = 0;
 };
