@@ -140,11 +140,13 @@ double World::adapted_skin() const {
   const auto& s = particles_.state;
   const double age_s = rebuilds_ > 0 ? soil_s_since_build_ : 0.0;  // the first list has no history
   constexpr double kCaged = 4.0;  // travel under 1/4 of speed × age: rattling in place
+  // Soil added since the last build has no build position yet: it counts with its speed.
+  const std::size_t with_history = age_s > 0 ? std::min<std::size_t>(soil_count_, x_at_build_.size()) : 0;
   double v2 = 0;
   for (std::size_t i = 0; i < soil_count_; ++i) {
     if (!awake_[i]) continue;
     double vi2 = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i];
-    if (age_s > 0) {
+    if (i < with_history) {
       const double dx = s.x[i] - x_at_build_[i], dy = s.y[i] - y_at_build_[i];
       const double travel2 = dx * dx + dy * dy;
       if (kCaged * kCaged * travel2 < vi2 * age_s * age_s) vi2 = travel2 / (age_s * age_s);

@@ -61,5 +61,21 @@ TEST(SkinRule, UniformMotionGivesTheSpeedsSkin) {
   EXPECT_NEAR(w.skin_m(), 2.0 * 0.5 * kDt_s * test::empty_scene().numerics.rebuild_target_steps, 1e-12);
 }
 
+// Soil added after a build has no build position: it counts with its speed (and the rule reads no
+// build position it does not have; the sanitizer build would see that).
+TEST(SkinRule, SoilAddedAfterABuildCountsWithItsSpeed) {
+  World w(test::empty_scene());
+  w.add_soil(0.010, 0.020, 0, 1);
+  w.set_gravity(0, 0);
+  w.set_dt(kDt_s);
+  for (int k = 0; k < 20; ++k) w.step();
+  const std::uint64_t before = w.rebuilds();
+  const std::uint32_t added = w.add_soil(0.030, 0.030, 0, 1);
+  w.particles().state.vx[added] = 1.2;
+  w.step();
+  EXPECT_EQ(w.rebuilds(), before + 1);
+  EXPECT_DOUBLE_EQ(w.skin_m(), test::empty_scene().numerics.max_skin_m);
+}
+
 }  // namespace
 }  // namespace rootdem
