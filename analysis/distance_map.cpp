@@ -116,6 +116,7 @@ void horizontal_distances(const cv::Mat& mask, cv::Mat& out, int y0, int y1) {
 
 cv::Mat distance_to_background(const cv::Mat& any_mask) {
   // Any single-channel mask: nonzero is foreground.
+  CV_Assert(any_mask.channels() == 1);
   const cv::Mat mask = any_mask.type() == CV_8UC1 ? any_mask : cv::Mat(any_mask != 0);
   // The vertical distances are whole numbers, exact in float below 2^24 px. The squared distance is
   // rounded to float before its root, as OpenCV does; it is exact below 2^24 (distances under 4,096 px).
