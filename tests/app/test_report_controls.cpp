@@ -118,11 +118,13 @@ TEST(Controls, CapReactionRisesInABedHeavierWithDepth) {
   // (the tiny scene's spring, 0.14–0.49 N) crosses the light top freely and is held back below, where
   // its spring spends longer compressed near d_c: its mean push, and the soil's reaction, rise with
   // depth (+0.0021 [0.0001, 0.0041] N/mm, all six per-run slopes positive, when this control was set).
+  // Ten runs, not six: six left the interval's low end at +0.0001-0.0002 N/mm, and beds changed at the
+  // bit level (a skin rule tried on 2026-12-18) made it fail. Ten give +0.0019 [0.0010, 0.0028].
   // A weak spring in the uniform bed was tried first and does not work on the momentum-conserving
   // root: held back, it turns aside instead of pushing on (tip 13–28 mm deep over 0.16 s; slope
   // +0.0018 [-0.0006, 0.0042]; experiments/REPORT.md).
   const fs::path dir = test::temp_dir("ctl-heavier");
-  const auto v = verdict_of(with(controls_report(dir / "out", "uniform", 6),
+  const auto v = verdict_of(with(controls_report(dir / "out", "uniform", 10),
                                  {"--set", "soil.stiffness_rule=\"keep_pair_frequency\"", "--set",
                                   "soil.layers=[{name=\"a\", density_g_cm3=1.0, fraction=0.25}, {name=\"b\", density_g_cm3=2.0, fraction=0.25}, "
                                   "{name=\"c\", density_g_cm3=4.0, fraction=0.25}, {name=\"d\", density_g_cm3=8.0, fraction=0.25}]"}),
