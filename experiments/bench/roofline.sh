@@ -7,7 +7,8 @@
 #   2. rootdem bench on the settled paper bed at 1 and 2 threads, with its per-phase timers.
 #   3. roofline.py: bytes and flops per pair and per element (counted from the kernels' source) over
 #      each phase's time → each phase's GB/s, GFLOP/s and fraction of the roofline.
-# Writes experiments/bench/<date>_roofline.csv and <date>_roofline.md (the table); prints the load.
+# Writes experiments/bench/<date>_roofline.csv and <date>_roofline.md (the table; _2, _3 ... for later
+# runs the same day); prints the load.
 # Usage: experiments/bench/roofline.sh [STEPS]   (default 2000 settled-bed steps per thread count)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -18,7 +19,10 @@ command -v likwid-bench >/dev/null || { echo "roofline: likwid-bench not found; 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 day=$(date +%Y-%m-%d)
-csv=experiments/bench/${day}_roofline.csv
+stem=experiments/bench/${day}_roofline
+# A second run on the same day gets its own files (_2, _3, ...): earlier measurements are kept.
+for n in $(seq 2 99); do [[ -e $stem.csv ]] || break; stem=experiments/bench/${day}_roofline_$n; done
+csv=$stem.csv
 load_before=$(cut -d' ' -f1 /proc/loadavg)
 echo "kernel,working_set,threads,mflops_per_s,mbytes_per_s,load_1min" > "$work/roof.csv"
 best_of() {  # kernel size threads: best MFlops/s and MByte/s of 5 runs
@@ -41,5 +45,5 @@ for t in 1 2; do
   $rootdem bench --threads "$t" --steps "$steps" -q --out "$work/bench$t.json" > /dev/null
 done
 python3 experiments/bench/roofline.py --roofline "$csv" --bench "$work/bench1.json" "$work/bench2.json" \
-  --load "$load_before" > "experiments/bench/${day}_roofline.md"
-cat "experiments/bench/${day}_roofline.md"
+  --load "$load_before" > "$stem.md"
+cat "$stem.md"
