@@ -59,8 +59,14 @@ def main():
     out.write("| threads | peak DP GFLOP/s (add+mul, AVX2) | L1 GB/s | L2 GB/s | L3 GB/s | DRAM GB/s |\n|---|---|---|---|---|---|\n")
     for t in sorted(peak):
         out.write(f"| {t} | {peak[t]:.1f} | " + " | ".join(f"{bw.get((ws, t), float('nan')):.1f}" for ws in ("24kB", "384kB", "16MB", "2GB")) + " |\n")
-    out.write("\nThe settled bed's working set (28,258 elements, ~85,000 listed pairs, SoA state and pair records) is\n"
-              "about 9 MB: it fits in L3, so the relevant ceiling is L3 bandwidth, not DRAM.\n\n")
+    # The working set from the first bench: per element the SoA state and properties (14 doubles),
+    # the packed rows (48 B) and the index rows (40 B); per listed pair the force record (32 B), the
+    # shear history (8 B) and four indices (16 B).
+    first = json.load(open(a.bench[0]))
+    elements, listed = float(first["particles"]), float(first["pairs"]["listed_pairs"])
+    mb = (elements * (14 * 8 + 48 + 40) + listed * (32 + 8 + 16)) / 1e6
+    out.write(f"\nThe settled bed's working set ({elements:,.0f} elements, {listed:,.0f} listed pairs, SoA state and pair\n"
+              f"records) is about {mb:.0f} MB: it fits in L3, so the relevant ceiling is L3 bandwidth, not DRAM.\n\n")
     out.write("| threads | phase | ns / particle-step | share of step | GB/s | GFLOP/s | flop/byte | roofline ceiling GFLOP/s (L3) | fraction of ceiling |\n")
     out.write("|---|---|---|---|---|---|---|---|---|\n")
     for path in a.bench:
