@@ -15,11 +15,6 @@ namespace rootdem {
 
 namespace {
 
-constexpr std::string_view kBedMagic = "RDBED";
-constexpr std::uint32_t kBedVersion = 3;  // 2: root state with the energy ledger; 3: with its last bond forces
-constexpr std::string_view kCheckpointMagic = "RDCKPT";
-constexpr std::uint32_t kCheckpointVersion = 3;  // 3: root state with its last bond forces
-
 double wall_seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/root_model.hpp"
@@ -20,6 +21,13 @@
 #include "sim/world.hpp"
 
 namespace rootdem {
+
+// The containers of the bed cache and of checkpoints (common/binary_io): magic and layout version.
+// Public so that the fuzz harnesses wrap their payloads as the readers expect.
+inline constexpr std::string_view kBedMagic = "RDBED";
+inline constexpr std::uint32_t kBedVersion = 3;  // 2: root state with the energy ledger; 3: with its last bond forces
+inline constexpr std::string_view kCheckpointMagic = "RDCKPT";
+inline constexpr std::uint32_t kCheckpointVersion = 3;  // 3: root state with its last bond forces
 
 struct TimeseriesRow {
   double t_sim_s = 0, t_exp_h = 0;

@@ -84,7 +84,8 @@ class World {
   bool at_soil_step_boundary() const { return substep_ == 0; }
 
   double dt_s() const { return dt_s_; }
-  // The Verlet skin of the current soil list (adapted at each rebuild to the fastest element).
+  // The Verlet skin of the current soil list (adapted at each rebuild to the fastest-travelling
+  // element; a caged disk counts by its travel, not its speed).
   double skin_m() const { return skin_m_; }
   void set_dt(double dt_s) { dt_s_ = dt_s; }
   double time_s() const { return time_s_; }

@@ -75,7 +75,7 @@ TEST(DistanceMap, EqualityCheckRejectsApproximateOrUnpaddedTransforms) {
   EXPECT_GT(unpadded, 1000);
 }
 
-TEST(DistanceMap, MatchesTheGeometryOfBandsAndDiscs) {
+TEST(DistanceMap, MatchesTheGeometryOfBandsAndPoints) {
   // A horizontal band 7 px high: its centre row lies 4 px from the first background row.
   cv::Mat band = cv::Mat::zeros(40, 50, CV_8UC1);
   band.rowRange(10, 17).setTo(255);
@@ -88,7 +88,7 @@ TEST(DistanceMap, MatchesTheGeometryOfBandsAndDiscs) {
   cv::Mat full(31, 31, CV_8UC1, cv::Scalar(255));
   full.at<unsigned char>(15, 15) = 0;
   const cv::Mat e = distance_to_background(full);
-  EXPECT_FLOAT_EQ(e.at<float>(15 + 3, 15 + 4), std::min(5.0f, 12.0f));
+  EXPECT_FLOAT_EQ(e.at<float>(15 + 3, 15 + 4), 5.0f);  // a 3-4-5 triangle
   EXPECT_FLOAT_EQ(e.at<float>(15 + 1, 15 + 1), std::sqrt(2.0f));
 }
 

@@ -1,8 +1,10 @@
-// The Verlet skin is sized from how far the soil travelled over the list that ends, not from its
-// speeds: a disk that rattles fast in its cage goes nowhere and must not widen every element's list
-// (in the settled paper bed it held the skin at its 0.6 mm ceiling; experiments/bench/2026-12-18_skin.md).
+// The Verlet skin is sized from the soil's speeds, except that an element that travelled less than a
+// quarter of what its speed would carry it over the list's age counts with the speed of its travel:
+// a disk that rattles fast in its cage goes nowhere and must not widen every element's list (in the
+// settled paper bed it held the skin at its 0.6 mm ceiling; experiments/bench/2026-12-18_skin.md).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 
 #include "tests/support/small_worlds.hpp"
@@ -59,6 +61,31 @@ TEST(SkinRule, UniformMotionGivesTheSpeedsSkin) {
   for (int k = 0; k < 400; ++k) w.step();
   ASSERT_GE(w.rebuilds(), 2u);
   EXPECT_NEAR(w.skin_m(), 2.0 * 0.5 * kDt_s * test::empty_scene().numerics.rebuild_target_steps, 1e-12);
+}
+
+// Free fall from rest travels half of speed × age: it counts with its speed, so a falling bed's skin
+// is what it was before the rule (the bit-for-bit claim for beds rests on this). The rejected rule,
+// travel over age, would give half. Gravity is 100 g so the skin leaves its floor within the box.
+TEST(SkinRule, FreeFallCountsWithItsSpeed) {
+  World w(test::empty_scene());
+  w.add_soil(0.010, 0.045, 0, 1);
+  w.add_soil(0.030, 0.045, 0, 1);
+  w.set_gravity(0, -981.0);
+  w.set_dt(kDt_s);
+  const NumericsDef num = test::empty_scene().numerics;
+  int checked = 0;
+  for (int k = 0; k < 400 && checked < 3; ++k) {
+    const double vy = w.particles().state.vy[0];  // the rebuild happens before this step's push
+    const std::uint64_t before = w.rebuilds();
+    w.step();
+    if (w.rebuilds() == before) continue;
+    const double wanted = 2.0 * std::sqrt(vy * vy) * (kDt_s * 1.0) * double(num.rebuild_target_steps);
+    if (wanted <= num.skin_m || wanted >= num.max_skin_m) continue;  // clamped: says nothing
+    EXPECT_DOUBLE_EQ(w.skin_m(), wanted) << "rebuild " << w.rebuilds();
+    EXPECT_GT(w.skin_m(), 0.75 * wanted);  // not the half that travel over age would give
+    ++checked;
+  }
+  EXPECT_GE(checked, 1);
 }
 
 // Soil added after a build has no build position: it counts with its speed (and the rule reads no
