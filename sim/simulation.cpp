@@ -265,7 +265,7 @@ std::vector<double> Simulation::strip_column_tops() const {
   std::vector<double> tops(ncol, 0.0);
   for (std::uint32_t i = 0; i < world_->soil_count(); ++i) {
     const double c = (s.x[i] - x0) / column;
-    if (c < 0 || c >= double(ncol)) continue;
+    if (!(c >= 0 && c < double(ncol))) continue;  // also a NaN position (fuzzing found one)
     auto& t = tops[static_cast<std::size_t>(c)];
     t = std::max(t, s.y[i] + p.radius_m[i]);
   }

@@ -60,11 +60,23 @@ void read_world_state(World& w, BinaryReader& in) {
     v = in.get_vector<typename std::decay_t<decltype(v)>::value_type>();
     if (v.size() != expect) in.fail("array of wrong length");
   };
-  for (auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.w, &s.fx, &s.fy, &s.torque}) sized(*v, n);
+  for (auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.w, &s.fx, &s.fy, &s.torque}) {
+    sized(*v, n);
+    // No run writes a non-finite state (the runtime guard stops it first); a file that holds one
+    // is corrupt, and a NaN position once reached an integer cast (fuzzing).
+    for (double value : *v)
+      if (!std::isfinite(value)) in.fail("non-finite element state");
+  }
   for (auto* v : {&p.radius_m, &p.mass_kg, &p.inv_mass, &p.inv_inertia}) sized(*v, n);
   for (auto* v : {&p.species, &p.material, &p.size_class, &p.flags}) sized(*v, n);
   for (auto sp : p.species)
     if (sp >= w.species_.species().size()) in.fail("species index out of range for this scene");
+  // No disk is wider than this scene's box: a radius beyond it (fuzzing gave 1e177 m) overflows the
+  // cell arithmetic of every search around the disk.
+  const auto& scene_box = w.scene_.box;
+  const double widest = std::max({scene_box.width_m, scene_box.height_m, scene_box.generation_height_m});
+  for (double r : p.radius_m)
+    if (!(r > 0 && r <= widest)) in.fail("radius out of range for this scene's box");
   sized(w.awake_, n);
   for (auto& h : w.walls_.shear_N) sized(h, n);
   sized(w.walls_.touching, n);

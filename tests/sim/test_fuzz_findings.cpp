@@ -14,6 +14,7 @@
 #include "sim/cell_grid.hpp"
 #include "sim/simulation.hpp"
 #include "sim/snapshot.hpp"
+#include "sim/soil_generation.hpp"
 #include "sim/world_state_io.hpp"
 #include "tests/sim/bed_folder.hpp"
 #include "tests/sim/sim_scenes.hpp"
@@ -119,6 +120,54 @@ TEST(FuzzFindings, CachedBedWhoseRootChainIsCorruptIsRebuiltNotLoaded) {
   EXPECT_FALSE(second->bed().from_cache);
   SimulationObserver quiet;
   EXPECT_NO_THROW(second->grow(quiet));
+}
+
+// Finding (bed and checkpoint harnesses, once their payloads reached the readers again): a root
+// element of radius 1e177 m overflowed the int cell span of the root-soil search in snapshot_build
+// (UBSan: float-cast-overflow). The world-state reader now refuses a radius beyond the scene's box.
+TEST(FuzzFindings, WorldStateWithARadiusWiderThanTheBoxOrANaNIsRefused) {
+  const fs::path dir = test::temp_dir("fuzz-radius");
+  const SceneDef scene = small_scene();
+  World w(scene);
+  place_soil(w, scene, {});
+  w.step();
+  auto save_with_radius = [&](double r) {
+    const double kept = w.particles().props.radius_m.back();
+    w.particles().props.radius_m.back() = r;
+    BinaryWriter out;
+    write_world_state(w, out);
+    w.particles().props.radius_m.back() = kept;
+    out.save(dir / "state.bin", "RDTEST", 1);
+  };
+  auto load = [&] {
+    BinaryReader in(dir / "state.bin", "RDTEST", 1);
+    World fresh(scene);
+    read_world_state(fresh, in);
+  };
+  save_with_radius(w.particles().props.radius_m.back());
+  EXPECT_NO_THROW(load());  // control: the state as it is
+  for (double r : {1e177, std::numeric_limits<double>::infinity(), std::nan(""), 0.0, -1e-3}) {
+    save_with_radius(r);
+    try {
+      load();
+      ADD_FAILURE() << "radius " << r << " was loaded";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("radius out of range"), std::string::npos) << e.what();
+    }
+  }
+  // Second finding of the same runs: a NaN position reached an integer cast (the surface strip's
+  // column in simulation.cpp). The reader refuses any non-finite element state.
+  const double x_kept = w.particles().state.x.front();
+  w.particles().state.x.front() = std::nan("");
+  save_with_radius(w.particles().props.radius_m.back());
+  w.particles().state.x.front() = x_kept;
+  try {
+    load();
+    ADD_FAILURE() << "a NaN position was loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("non-finite element state"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
 }
 
 // Found by the fault-injection script: the last byte of each snapshot disk was struct padding,
