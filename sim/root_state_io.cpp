@@ -1,4 +1,5 @@
 // Checkpointing of the root model's state (see sim/world_state_io.hpp for the world's).
+#include <algorithm>
 #include <cmath>
 
 #include "common/binary_io.hpp"
@@ -65,6 +66,13 @@ void RootModel::read_state(BinaryReader& in, const World& world) {
   sized(bond_shear_N_);
   sized(target_radius_m_);
   sized(radius_rate_m_s_);
+  // Each element's radius moves towards its target at its rate (infinite: at once), so a target
+  // within this scene's box and a rate that is not negative keep every radius there (a corrupt
+  // file's negative rate once drove a radius to -1e57 m and overflowed the root-soil search).
+  const double widest = std::max({scene_.box.width_m, scene_.box.height_m, scene_.box.generation_height_m});
+  for (std::size_t k = 0; k < n; ++k)
+    if (!(target_radius_m_[k] > 0 && target_radius_m_[k] <= widest) || !(radius_rate_m_s_[k] >= 0))
+      in.fail("root radius target or rate out of range");
   contacts_.root = in.get_vector<std::uint32_t>();
   contacts_.soil = in.get_vector<std::uint32_t>();
   contacts_.shear_N = in.get_vector<double>();

@@ -86,7 +86,11 @@ void add_root_contacts(const World& world, const RootModel& root, Snapshot& snap
     } else {
       // The grid was binned at the soil's last rebuild; soil has moved up to half a skin since.
       const double reach = p.radius_m[a] + rmax_soil + 0.5 * world.skin_m();
-      const int span = static_cast<int>(std::ceil(reach / cell_m));
+      // In double first: a state the readers let through with an absurd radius must not overflow
+      // the cast (fuzzing); no span need exceed the grid.
+      const double cells = std::ceil(reach / cell_m);
+      const int widest_span = grid.nx() + grid.ny();
+      const int span = cells >= 0 && cells < double(widest_span) ? static_cast<int>(cells) : widest_span;
       const int c = grid.cell_of(s.x[a], s.y[a]);
       const int cx = grid.cell_x(c), cy = grid.cell_y(c);
       for (int yy = std::max(0, cy - span); yy <= std::min(grid.ny() - 1, cy + span); ++yy)
