@@ -51,6 +51,14 @@ void patch_u32(const fs::path& file, std::size_t payload_offset, std::uint32_t v
   std::ofstream(file, std::ios::binary | std::ios::trunc).write(b.data(), static_cast<std::streamsize>(b.size()));
 }
 
+// The same for a double.
+void patch_f64(const fs::path& file, std::size_t payload_offset, double value) {
+  std::uint32_t halves[2];
+  std::memcpy(halves, &value, sizeof value);
+  patch_u32(file, payload_offset, halves[0]);
+  patch_u32(file, payload_offset + 4, halves[1]);
+}
+
 class CheckpointOnce : public SimulationObserver {
  public:
   CheckpointOnce(Simulation& sim, fs::path path) : sim_(sim), path_(std::move(path)) {}
@@ -167,6 +175,45 @@ TEST(FuzzFindings, WorldStateWithARadiusWiderThanTheBoxOrANaNIsRefused) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("non-finite element state"), std::string::npos) << e.what();
   }
+  fs::remove_all(dir);
+}
+
+// Finding (bed harness): a negative radius rate in the root state drove a root radius to -1e57 m
+// during growth, which overflowed the root-soil search's cell span. The root-state reader refuses a
+// radius target outside the scene's box or a negative rate.
+TEST(FuzzFindings, CheckpointWithANegativeRootRadiusRateIsRefused) {
+  const fs::path dir = test::temp_dir("fuzz-radius-rate");
+  const SceneDef scene = small_scene();
+  Simulation sim(scene);
+  CheckpointOnce saver(sim, dir / "ck.rdck");
+  sim.prepare_bed({}, saver);
+  sim.grow(saver);
+  ASSERT_TRUE(fs::exists(dir / "ck.rdck"));
+  Simulation fine(scene);
+  fine.load_checkpoint(dir / "ck.rdck");
+  BinaryWriter head;
+  head.put_string(bed_key(scene));
+  head.put<std::uint8_t>(1);
+  write_world_state(fine.world(), head);
+  // Root state: chain (u64 n, n u32), bond shear (u64, n f64), radius targets, radius rates.
+  const std::size_t n = fine.root().chain().size();
+  const std::size_t target0 = head.bytes().size() + (8 + 4 * n) + (8 + 8 * n) + 8;
+  const std::size_t rate0 = target0 + 8 * n + 8;
+  const fs::path bad = dir / "bad.rdck";
+  for (const auto& [offset, value] : {std::pair{rate0, -1e61}, std::pair{rate0, std::nan("")},
+                                      std::pair{target0, -1e-3}, std::pair{target0, 1e177}}) {
+    fs::copy_file(dir / "ck.rdck", bad, fs::copy_options::overwrite_existing);
+    patch_f64(bad, offset, value);
+    try {
+      Simulation(scene).load_checkpoint(bad);
+      ADD_FAILURE() << "a root radius target or rate of " << value << " was loaded";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("root radius target or rate out of range"), std::string::npos) << e.what();
+    }
+  }
+  fs::copy_file(dir / "ck.rdck", bad, fs::copy_options::overwrite_existing);
+  patch_f64(bad, rate0, 0.0);  // control: a rate of zero, and the same file, load
+  EXPECT_NO_THROW(Simulation(scene).load_checkpoint(bad));
   fs::remove_all(dir);
 }
 
