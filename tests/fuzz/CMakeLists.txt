@@ -31,3 +31,12 @@ endforeach()
 # Seeds for the binary formats, written by the code that writes them (see README.md).
 add_executable(fuzz_make_seeds make_seeds.cpp)
 target_link_libraries(fuzz_make_seeds PRIVATE rootdem_fuzz_support rootdem_analysis)
+
+# The kept corpus must still reach the bed and checkpoint readers in today's formats.
+if(NOT ROOTDEM_FUZZ)
+  add_executable(fuzz_corpus_fresh corpus_fresh.cpp)
+  target_link_libraries(fuzz_corpus_fresh PRIVATE rootdem_fuzz_support)
+  add_test(NAME fuzz_corpus_fresh COMMAND fuzz_corpus_fresh ${CMAKE_CURRENT_SOURCE_DIR}/corpus/bed_cache
+                                          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/checkpoint)
+  set_tests_properties(fuzz_corpus_fresh PROPERTIES LABELS fuzz TIMEOUT 120)
+endif()
