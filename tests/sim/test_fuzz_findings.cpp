@@ -71,6 +71,30 @@ class CheckpointOnce : public SimulationObserver {
   fs::path path_;
 };
 
+// A checkpoint of the small scene written during growth (loaded once as a check that it is whole),
+// with the offset of its root state in the payload: after the bed key, the phase and the world
+// state as the checkpoint holds it (the root has grown since the bed).
+struct SmallCheckpoint {
+  fs::path path;
+  std::size_t root_state_offset = 0;
+  std::size_t chain_length = 0;
+};
+
+SmallCheckpoint small_checkpoint(const fs::path& dir) {
+  const SceneDef scene = small_scene();
+  Simulation sim(scene);
+  CheckpointOnce saver(sim, dir / "ck.rdck");
+  sim.prepare_bed({}, saver);
+  sim.grow(saver);
+  Simulation fine(scene);
+  fine.load_checkpoint(dir / "ck.rdck");
+  BinaryWriter head;
+  head.put_string(bed_key(scene));
+  head.put<std::uint8_t>(1);
+  write_world_state(fine.world(), head);
+  return {dir / "ck.rdck", head.bytes().size(), fine.root().chain().size()};
+}
+
 // Finding (checkpoint harness): an element position of -6.7e100 m in a checkpoint overflowed the
 // int cell index (undefined behaviour). Coordinates are clamped before the conversion.
 TEST(FuzzFindings, CellIndexOfAFarAwayOrNonFiniteCoordinateIsABorderCell) {
@@ -91,30 +115,19 @@ TEST(FuzzFindings, CellIndexOfAFarAwayOrNonFiniteCoordinateIsABorderCell) {
 // element (or none at all) sent the force code out of bounds. The reader now refuses it.
 TEST(FuzzFindings, CheckpointWhoseRootChainNamesASoilElementIsRefused) {
   const fs::path dir = test::temp_dir("fuzz-checkpoint");
+  const SmallCheckpoint ck = small_checkpoint(dir);
   const SceneDef scene = small_scene();
-  Simulation sim(scene);
-  CheckpointOnce saver(sim, dir / "ck.rdck");
-  sim.prepare_bed({}, saver);
-  sim.grow(saver);
-  ASSERT_TRUE(fs::exists(dir / "ck.rdck"));
-  Simulation fine(scene);
-  EXPECT_NO_THROW(fine.load_checkpoint(dir / "ck.rdck"));
-  // Payload: bed key, phase, world state (as the checkpoint holds it: the root has grown since),
-  // then the root chain (u64 length, u32 indices).
-  BinaryWriter head;
-  head.put_string(bed_key(scene));
-  head.put<std::uint8_t>(1);
-  write_world_state(fine.world(), head);
-  patch_u32(dir / "ck.rdck", head.bytes().size() + 8, 0);  // element 0 is soil
+  // The root chain: u64 length, then u32 indices.
+  patch_u32(ck.path, ck.root_state_offset + 8, 0);  // element 0 is soil
   Simulation bad(scene);
   try {
-    bad.load_checkpoint(dir / "ck.rdck");
+    bad.load_checkpoint(ck.path);
     FAIL() << "a root chain through a soil element was loaded";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("root chain index out of range"), std::string::npos) << e.what();
   }
-  patch_u32(dir / "ck.rdck", head.bytes().size() + 8, 1u << 30);  // no such element
-  EXPECT_THROW(Simulation(scene).load_checkpoint(dir / "ck.rdck"), InputError);
+  patch_u32(ck.path, ck.root_state_offset + 8, 1u << 30);  // no such element
+  EXPECT_THROW(Simulation(scene).load_checkpoint(ck.path), InputError);
   fs::remove_all(dir);
 }
 
@@ -183,26 +196,16 @@ TEST(FuzzFindings, WorldStateWithARadiusWiderThanTheBoxOrANaNIsRefused) {
 // radius target outside the scene's box or a negative rate.
 TEST(FuzzFindings, CheckpointWithANegativeRootRadiusRateIsRefused) {
   const fs::path dir = test::temp_dir("fuzz-radius-rate");
+  const SmallCheckpoint ck = small_checkpoint(dir);
   const SceneDef scene = small_scene();
-  Simulation sim(scene);
-  CheckpointOnce saver(sim, dir / "ck.rdck");
-  sim.prepare_bed({}, saver);
-  sim.grow(saver);
-  ASSERT_TRUE(fs::exists(dir / "ck.rdck"));
-  Simulation fine(scene);
-  fine.load_checkpoint(dir / "ck.rdck");
-  BinaryWriter head;
-  head.put_string(bed_key(scene));
-  head.put<std::uint8_t>(1);
-  write_world_state(fine.world(), head);
   // Root state: chain (u64 n, n u32), bond shear (u64, n f64), radius targets, radius rates.
-  const std::size_t n = fine.root().chain().size();
-  const std::size_t target0 = head.bytes().size() + (8 + 4 * n) + (8 + 8 * n) + 8;
+  const std::size_t n = ck.chain_length;
+  const std::size_t target0 = ck.root_state_offset + (8 + 4 * n) + (8 + 8 * n) + 8;
   const std::size_t rate0 = target0 + 8 * n + 8;
   const fs::path bad = dir / "bad.rdck";
   for (const auto& [offset, value] : {std::pair{rate0, -1e61}, std::pair{rate0, std::nan("")},
                                       std::pair{target0, -1e-3}, std::pair{target0, 1e177}}) {
-    fs::copy_file(dir / "ck.rdck", bad, fs::copy_options::overwrite_existing);
+    fs::copy_file(ck.path, bad, fs::copy_options::overwrite_existing);
     patch_f64(bad, offset, value);
     try {
       Simulation(scene).load_checkpoint(bad);
@@ -211,7 +214,7 @@ TEST(FuzzFindings, CheckpointWithANegativeRootRadiusRateIsRefused) {
       EXPECT_NE(std::string(e.what()).find("root radius target or rate out of range"), std::string::npos) << e.what();
     }
   }
-  fs::copy_file(dir / "ck.rdck", bad, fs::copy_options::overwrite_existing);
+  fs::copy_file(ck.path, bad, fs::copy_options::overwrite_existing);
   patch_f64(bad, rate0, 0.0);  // control: a rate of zero, and the same file, load
   EXPECT_NO_THROW(Simulation(scene).load_checkpoint(bad));
   fs::remove_all(dir);
