@@ -93,6 +93,9 @@ void read_world_state(World& w, BinaryReader& in) {
     if (j >= w.soil_count_) in.fail("pair partner out of range");
   sized(w.x_at_build_, n);
   sized(w.y_at_build_, n);
+  for (const auto* v : {&w.x_at_build_, &w.y_at_build_})  // a NaN here would stop every rebuild
+    for (double value : *v)
+      if (!std::isfinite(value)) in.fail("non-finite element state");
   w.half_vx_ = in.get_vector<double>();
   w.half_vy_ = in.get_vector<double>();
   w.half_w_ = in.get_vector<double>();
