@@ -69,7 +69,7 @@ void RootModel::read_state(BinaryReader& in, const World& world) {
   // Each element's radius moves towards its target at its rate (infinite: at once), so a target
   // within this scene's box and a rate that is not negative keep every radius there (a corrupt
   // file's negative rate once drove a radius to -1e57 m and overflowed the root-soil search).
-  const double widest = std::max({scene_.box.width_m, scene_.box.height_m, scene_.box.generation_height_m});
+  const double widest = scene_.box.largest_side_m();
   for (std::size_t k = 0; k < n; ++k)
     if (!(target_radius_m_[k] > 0 && target_radius_m_[k] <= widest) || !(radius_rate_m_s_[k] >= 0))
       in.fail("root radius target or rate out of range");

@@ -2,6 +2,7 @@
 // The cold description of a simulation: everything a scene file can set, already in SI units.
 // `default_scene()` holds the paper's values (Table 1, Materials and Methods 1.2–1.3); a scene file
 // overrides them key by key (sim/scene_toml.hpp). Nothing numeric is hidden elsewhere in sim/.
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -49,6 +50,8 @@ struct BoxDef {
   double generation_height_m = 0.530;   // the extended box for generation and consolidation
   double thickness_m = 0.010;           // disk thickness = box width of the experiment
   bool lid = false;                     // a wall at height_m after consolidation
+  // No disk of a state of this scene is wider than this (the readers refuse one that is).
+  double largest_side_m() const { return std::max({width_m, height_m, generation_height_m}); }
 };
 
 struct SoilDef {

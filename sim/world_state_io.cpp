@@ -73,8 +73,7 @@ void read_world_state(World& w, BinaryReader& in) {
     if (sp >= w.species_.species().size()) in.fail("species index out of range for this scene");
   // No disk is wider than this scene's box: a radius beyond it (fuzzing gave 1e177 m) overflows the
   // cell arithmetic of every search around the disk.
-  const auto& scene_box = w.scene_.box;
-  const double widest = std::max({scene_box.width_m, scene_box.height_m, scene_box.generation_height_m});
+  const double widest = w.scene_.box.largest_side_m();
   for (double r : p.radius_m)
     if (!(r > 0 && r <= widest)) in.fail("radius out of range for this scene's box");
   sized(w.awake_, n);

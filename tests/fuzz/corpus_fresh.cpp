@@ -25,16 +25,6 @@ std::vector<std::uint8_t> bytes_of(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// Writes the input as its harness does (selector byte: odd, a payload to wrap; even, a whole file).
-void write_as_harness(const fs::path& path, std::string_view magic, std::uint32_t version,
-                      const std::vector<std::uint8_t>& in) {
-  if (in[0] & 1) {
-    fuzz::write_container(path, magic, version, in.data() + 1, in.size() - 1);
-  } else {
-    fuzz::write_bytes(path, in.data() + 1, in.size() - 1);
-  }
-}
-
 int loaded_beds(const fs::path& dir) {
   const SceneDef scene = fuzz::micro_scene();
   const fs::path cache = fuzz::scratch_dir() / "fresh-beds";
@@ -43,7 +33,7 @@ int loaded_beds(const fs::path& dir) {
   for (const auto& e : fs::directory_iterator(dir)) {
     const auto in = bytes_of(e.path());
     if (in.empty()) continue;
-    write_as_harness(bed_path(cache, scene), kBedMagic, kBedVersion, in);
+    fuzz::write_selected(bed_path(cache, scene), kBedMagic, kBedVersion, in.data(), in.size());
     SimulationObserver quiet;
     try {
       Simulation sim(scene);
@@ -62,7 +52,7 @@ int loaded_checkpoints(const fs::path& dir) {
   for (const auto& e : fs::directory_iterator(dir)) {
     const auto in = bytes_of(e.path());
     if (in.empty()) continue;
-    write_as_harness(path, kCheckpointMagic, kCheckpointVersion, in);
+    fuzz::write_selected(path, kCheckpointMagic, kCheckpointVersion, in.data(), in.size());
     try {
       Simulation sim(scene);
       sim.load_checkpoint(path);

@@ -21,11 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return d;
   }();
   const std::filesystem::path bed = bed_path(cache, scene);
-  if (data[0] & 1) {
-    fuzz::write_container(bed, kBedMagic, kBedVersion, data + 1, size - 1);
-  } else {
-    fuzz::write_bytes(bed, data + 1, size - 1);
-  }
+  fuzz::write_selected(bed, kBedMagic, kBedVersion, data, size);
   SimulationObserver quiet;
   try {
     Simulation sim(scene);

@@ -14,8 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size < 1) return 0;
   static const SceneDef scene = fuzz::micro_scene();
   const std::filesystem::path path = fuzz::scratch_dir() / "checkpoint.rdck";
-  if (data[0] & 1) fuzz::write_container(path, kCheckpointMagic, kCheckpointVersion, data + 1, size - 1);
-  else fuzz::write_bytes(path, data + 1, size - 1);
+  fuzz::write_selected(path, kCheckpointMagic, kCheckpointVersion, data, size);
   SimulationObserver quiet;
   try {
     Simulation sim(scene);

@@ -13,8 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace rootdem;
   if (size < 1) return 0;
   const std::filesystem::path path = fuzz::scratch_dir() / "state.snap";
-  if (data[0] & 1) fuzz::write_container(path, "RDSNAP", 1, data + 1, size - 1);
-  else fuzz::write_bytes(path, data + 1, size - 1);
+  fuzz::write_selected(path, "RDSNAP", 1, data, size);  // payloads in the version-1 layout
   try {
     const Snapshot s = load_snapshot(path);
     double sum = 0;

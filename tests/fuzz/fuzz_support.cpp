@@ -48,6 +48,15 @@ void write_container(const fs::path& path, std::string_view magic8, std::uint32_
   out.write(reinterpret_cast<const char*>(&sum), sizeof sum);
 }
 
+void write_selected(const fs::path& path, std::string_view magic8, std::uint32_t version, const std::uint8_t* data,
+                    std::size_t size) {
+  if (data[0] & 1) {
+    write_container(path, magic8, version, data + 1, size - 1);
+  } else {
+    write_bytes(path, data + 1, size - 1);
+  }
+}
+
 SceneDef micro_scene() {
   std::vector<SceneOverride> o;
   for (const char* kv :

@@ -25,6 +25,11 @@ std::filesystem::path write_input(const std::string& name, const std::uint8_t* d
 void write_container(const std::filesystem::path& path, std::string_view magic8, std::uint32_t version,
                      const std::uint8_t* payload, std::size_t size);
 
+// The container harnesses' input (selector byte first): odd, the rest is a payload wrapped here in
+// a valid container; even, the rest is the whole file. `size` >= 1.
+void write_selected(const std::filesystem::path& path, std::string_view magic8, std::uint32_t version,
+                    const std::uint8_t* data, std::size_t size);
+
 // The tiny test scene shrunk to 8 disks in a 10 × 30 mm box, 20 steps of consolidation (the
 // disks have barely begun to fall) and 20 of growth: cheap enough to build, consolidate and step
 // on every input.

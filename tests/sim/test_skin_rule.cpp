@@ -81,8 +81,7 @@ TEST(SkinRule, FreeFallCountsWithItsSpeed) {
     if (w.rebuilds() == before) continue;
     const double wanted = 2.0 * std::sqrt(vy * vy) * (kDt_s * 1.0) * double(num.rebuild_target_steps);
     if (wanted <= num.skin_m || wanted >= num.max_skin_m) continue;  // clamped: says nothing
-    EXPECT_DOUBLE_EQ(w.skin_m(), wanted) << "rebuild " << w.rebuilds();
-    EXPECT_GT(w.skin_m(), 0.75 * wanted);  // not the half that travel over age would give
+    EXPECT_DOUBLE_EQ(w.skin_m(), wanted) << "rebuild " << w.rebuilds();  // not the half of travel over age
     ++checked;
   }
   EXPECT_GE(checked, 1);
